@@ -1,0 +1,72 @@
+"""Hand shapes: finger joint angles for each gesture the simulated hand can form.
+
+The five gestures of the IRL paper's Fig. 4 / Table 1 are what the gesture CNN learns; the
+hand forms the one that goes with each phase of an action (Table 1: Empty goes with grasp pot
+and stop, Grip with place cup, GripTrans with place pot and pour water, Spoon with spooning
+coffee powder, Hold with holding the cup). `Point` is the extended index finger of the HBKN
+paper's pointing behaviour. Angles are radians of flexion (positive curls towards the palm).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+FINGERS = ("index", "middle", "ring", "little")
+FINGER_JOINTS = tuple(f"{f}_{j}" for f in FINGERS for j in ("mcp", "pip", "dip"))
+THUMB_JOINTS = ("thumb_abd", "thumb_cmc", "thumb_mcp", "thumb_ip")
+HAND_JOINTS = FINGER_JOINTS + THUMB_JOINTS
+
+#: The IRL paper's gesture classes (Fig. 4), in Table 2's column order.
+CNN_GESTURES = ("Empty", "Grip", "GripTrans", "Spoon", "Hold")
+
+#: Table 1 of the IRL paper: the actions each gesture goes with.
+GESTURE_ACTIONS = {
+    "Empty": ("grasp pot", "stop"),
+    "Grip": ("place cup",),
+    "GripTrans": ("place pot", "pour water"),
+    "Spoon": ("spoon up coffee",),
+    "Hold": ("hold cup",),
+}
+
+
+def _shape(fingers: dict[str, tuple[float, float, float]], thumb: tuple[float, float, float, float]) -> dict[str, float]:
+    angles = {}
+    for finger in FINGERS:
+        for joint, value in zip(("mcp", "pip", "dip"), fingers[finger]):
+            angles[f"{finger}_{joint}"] = value
+    angles.update(dict(zip(THUMB_JOINTS, thumb)))
+    return angles
+
+
+def _all(curl: tuple[float, float, float]) -> dict[str, tuple[float, float, float]]:
+    return {f: curl for f in FINGERS}
+
+
+GESTURES: dict[str, dict[str, float]] = {
+    # open, relaxed hand
+    "Empty": _shape(_all((0.08, 0.10, 0.05)), (0.15, 0.05, 0.05, 0.05)),
+    # a claw over the rim: holding the cup from above
+    "Hold": _shape(_all((0.70, 0.55, 0.35)), (0.90, 0.45, 0.35, 0.25)),
+    # a firm cylindrical wrap: gripping the cup to carry it
+    "Grip": _shape(_all((1.05, 0.90, 0.55)), (1.10, 0.70, 0.50, 0.40)),
+    # a fist round the pot handle
+    "GripTrans": _shape(_all((1.45, 1.50, 1.00)), (1.20, 0.90, 0.60, 0.50)),
+    # a pinch on the spoon handle: index and thumb, the others curled
+    "Spoon": _shape({"index": (0.75, 0.75, 0.45), "middle": (1.40, 1.50, 1.00),
+                     "ring": (1.50, 1.60, 1.10), "little": (1.50, 1.60, 1.10)}, (1.20, 0.60, 0.40, 0.30)),
+    # the HBKN paper's pointing: index out, the rest curled
+    "Point": _shape({"index": (0.0, 0.0, 0.0), "middle": (1.50, 1.60, 1.10),
+                     "ring": (1.50, 1.60, 1.10), "little": (1.50, 1.60, 1.10)}, (1.20, 0.80, 0.70, 0.50)),
+}
+
+
+def gesture_vector(name: str, jitter: float = 0.0, rng: np.random.Generator | None = None) -> np.ndarray:
+    """Joint angles of a gesture in HAND_JOINTS order, optionally with per-joint jitter."""
+    try:
+        shape = GESTURES[name]
+    except KeyError:
+        raise KeyError(f"unknown gesture {name!r} (known: {', '.join(GESTURES)})") from None
+    q = np.array([shape[j] for j in HAND_JOINTS])
+    if jitter and rng is not None:
+        q = q + rng.uniform(-jitter, jitter, size=q.shape)
+    return q

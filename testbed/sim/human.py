@@ -1,0 +1,374 @@
+"""The simulated human: performs the task actions of both papers as physical hand motions.
+
+Each action of a task's vocabulary (`grasp pot`, `place blue`, `Pu toy_car`) becomes a script of
+minimum-jerk reaches tracked by the hand's PD motors, with the gesture that goes with each
+phase (IRL paper, Table 1) and the motion-level action of Table 4 (transport empty, grasp,
+transport loaded, release, stop) as ground-truth labels. Props are held by a constraint made
+at grasp and removed at release; pouring tilts the pot over the cup and spooning dips the
+spoon into the can, and the cup's content changes only if that really happened
+(`containers.py`). The eight arm behaviours of the HBKN paper live in `behaviours.py`.
+
+Every run varies in speed, amplitude and timing, drawn from the world's seeded generator.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Iterator
+
+import numpy as np
+
+from testbed.errors import BadInput, Problem
+from testbed.sim.bodies import Body
+from testbed.sim.hand import YAW_FORWARD, Hand, palm_down
+from testbed.sim.gestures import gesture_vector
+from testbed.sim.motion import Do, Motion, Phase, Script, Until, Wait
+from testbed.sim.poses import from_euler, rotation, upright, yaw_of
+from testbed.sim.snapshot import Pose
+from testbed.sim.trajectory import wrap_near
+from testbed.tasks.spec import Action
+
+if TYPE_CHECKING:  # pragma: no cover
+    from testbed.sim.world import World
+
+#: The gesture the hand closes into on each kind of prop (IRL paper, Table 1 / Fig. 4).
+GRASP_GESTURE = {"cup": "Hold", "pot": "GripTrans", "spoon": "Spoon"}
+#: The gesture while carrying a prop to put it down (Table 1: Grip goes with place cup).
+CARRY_GESTURE = {"cup": "Grip", "pot": "GripTrans", "spoon": "Spoon"}
+DEFAULT_GRIP = "Grip"
+#: Gestures that wrap the fingers round a prop: the palm is placed so that the fingertips
+#: close on the prop's far side (from the hand's forward kinematics), not at a fixed frame.
+WRAP_GESTURES = ("Grip", "Hold")
+
+#: Base durations of the movement parts, seconds (divided by the run's speed factor).
+REACH, DESCEND, CLOSE, LIFT, CARRY, LOWER, OPEN, RETREAT = 1.2, 0.5, 0.35, 0.5, 1.4, 0.5, 0.3, 1.0
+#: Palm heights above the table top: empty-handed travel, and held props' clearance.
+EMPTY_TRAVEL = 0.22
+CARRY_CLEARANCE = 0.17
+HOLD_CLEARANCE = 0.13
+#: How far the human reaches, from a point 25 cm behind the working hand's rest position.
+REACH_LIMIT = 1.1
+
+# Motion-level actions of the IRL paper's Table 4.
+TRANSPORT_EMPTY, TRANSPORT_LOADED, GRASP, RELEASE, STOP = (
+    "transport empty", "transport loaded", "grasp", "release", "stop")
+
+
+@dataclass(frozen=True)
+class Variation:
+    """Per-run variation of one action: speed factor, amplitude factor, extra pause (s),
+    finger-shape jitter (rad) and a small offset of where the hand aims (m)."""
+
+    speed: float = 1.0
+    amplitude: float = 1.0
+    pause: float = 0.0
+    jitter: float = 0.0
+    aim: tuple[float, float] = (0.0, 0.0)
+
+    @classmethod
+    def draw(cls, rng: np.random.Generator, spread: float) -> "Variation":
+        if spread <= 0:
+            return cls()
+        return cls(speed=float(rng.uniform(1 - 0.2 * spread, 1 + 0.25 * spread)),
+                   amplitude=float(rng.uniform(1 - 0.15 * spread, 1 + 0.15 * spread)),
+                   pause=float(rng.uniform(0.0, 0.25 * spread)),
+                   jitter=float(0.06 * spread),
+                   aim=tuple(float(v) for v in rng.uniform(-0.004 * spread, 0.004 * spread, 2)))
+
+    def t(self, seconds: float) -> float:
+        return seconds / self.speed
+
+
+@dataclass
+class ActionRecord:
+    """One performed action, with the simulated times it started and ended."""
+
+    name: str
+    start: float
+    end: float | None = None
+    behaviour: str | None = None
+    target: str | None = None
+
+
+@dataclass
+class SimulatedHuman:
+    world: "World"
+    hands: dict[str, Hand]
+    working_side: str
+    rng: np.random.Generator
+    spread: float = 1.0  # 0 gives the nominal motion every time
+    script: Script | None = None
+    action: Action | None = None
+    variation: Variation = field(default_factory=Variation)
+    history: list[ActionRecord] = field(default_factory=list)
+
+    # ------------------------------------------------------------------ interface
+
+    @property
+    def hand(self) -> Hand:
+        return self.hands[self.working_side]
+
+    @property
+    def busy(self) -> bool:
+        return self.script is not None
+
+    def holding(self) -> dict[str, str | None]:
+        return {h.name: (h.held.name if h.held else None) for h in self.hands.values()}
+
+    def phase(self) -> Phase:
+        return self.script.phase if self.script else Phase(self.hand.gesture, STOP)
+
+    def start(self, name: str) -> None:
+        """Begin the named action; BadInput if it is unknown or impossible right now."""
+        if self.busy:
+            raise BadInput(f"action {name!r}", Problem("human", "an idle human",
+                                                       f"still doing {self.action.name!r}"))
+        action = self.world.task.actions.get(" ".join(name.split()))
+        if action is None:
+            raise BadInput(f"action {name!r}", Problem(
+                "action", f"an action of task {self.world.task.name} "
+                          f"({', '.join(self.world.task.actions)})", repr(name)))
+        self._check(action)
+        self.variation = Variation.draw(self.rng, self.spread)
+        self.action = action
+        self.script = Script(action.name, self._script(action), started_at=self.world.time)
+        self.history.append(ActionRecord(action.name, self.world.time, behaviour=action.behaviour,
+                                         target=action.target))
+
+    def tick(self, now: float) -> None:
+        if self.script is not None and self.script.tick(now):
+            self.history[-1].end = now
+            self.script, self.action = None, None
+        for hand in self.hands.values():
+            hand.apply()
+
+    # ------------------------------------------------------------------ preconditions
+
+    def _check(self, a: Action) -> None:
+        world, hand = self.world, self.hand
+        held = hand.held.name if hand.held else None
+        where = f"action {a.name!r}"
+        target = world.props[a.target] if a.target else None
+
+        def refuse(field_: str, expected: str, got: str) -> None:
+            raise BadInput(where, Problem(field_, expected, got))
+
+        if target is not None and a.motion != "behaviour":
+            self._check_reach(where, target)
+        state = world.task_state()
+        if a.motion == "grasp":
+            if held is not None:
+                refuse("hand", "a free hand", f"holding {held}")
+            if state.areas[a.target] == "off_table":
+                refuse("target", f"{a.target} on the table", "it fell off")
+        elif a.motion in ("place", "pour", "spoon"):
+            if held != a.target:
+                refuse("hand", f"{a.target} in hand (grasp it first)", f"holding {held or 'nothing'}")
+        elif a.motion == "stack":
+            if held is not None:
+                refuse("hand", "a free hand", f"holding {held}")
+            if a.target in state.stack:
+                refuse("target", f"{a.target} outside the stack", f"stack is {', '.join(state.stack)}")
+        elif a.motion == "unstack":
+            if held is not None:
+                refuse("hand", "a free hand", f"holding {held}")
+            if not state.stack or state.stack[-1] != a.target:
+                refuse("target", f"{a.target} on top of the stack",
+                       f"stack is {', '.join(state.stack) or 'empty'}")
+        elif a.motion == "behaviour" and target is not None:
+            self._check_reach(where, target)
+
+    def _check_reach(self, where: str, target: Body) -> None:
+        rest = np.array(self.world.task.human.rest[self.working_side])
+        shoulder = rest + np.array([0.0, -0.25, 0.0])
+        distance = float(np.linalg.norm(np.array(target.pose().position)[:2] - shoulder[:2]))
+        if distance > REACH_LIMIT:
+            raise BadInput(where, Problem("target", f"{target.name} within the human's reach "
+                                          f"({REACH_LIMIT} m)", f"{distance:.2f} m away"))
+
+    # ------------------------------------------------------------------ scripts
+
+    def _script(self, a: Action) -> Iterator[Motion]:
+        from testbed.sim import behaviours
+
+        if a.motion == "grasp":
+            yield from self.grasp(self.world.props[a.target], hold=True)
+        elif a.motion == "place":
+            yield from self.put_down(self.world.props[a.target], a.to)
+        elif a.motion == "pour":
+            yield from self.pour(self.world.props[a.target], self.world.props[a.into])
+        elif a.motion == "spoon":
+            yield from self.spoon(self.world.props[a.target], self.world.props[a.source],
+                                  self.world.props[a.into])
+        elif a.motion == "stack":
+            yield from self.grasp(self.world.props[a.target], hold=False)
+            yield from self.put_down(self.world.props[a.target], a.to)
+        elif a.motion == "unstack":
+            yield from self.grasp(self.world.props[a.target], hold=False)
+            yield from self.put_down(self.world.props[a.target], "home")
+        elif a.motion == "behaviour":
+            yield from behaviours.perform(self, a.behaviour, self.world.props[a.target])
+        else:
+            yield from self.rest(phase=Phase("Empty", STOP))
+            yield Wait(0.3 + self.variation.pause, Phase("Empty", STOP))
+
+    # Building blocks, shared by the task actions and the HBKN behaviours ---------------
+
+    def table(self) -> float:
+        return self.world.task.table.height
+
+    def grasp_yaw(self, prop: Body) -> float:
+        """Palm yaw for grasping: the prop's grasp frame turned by the quarter turn that
+        points the fingers most nearly away from the human."""
+        yaw = yaw_of(prop.link_pose("grasp").orientation)
+        options = [yaw + k * np.pi / 2 for k in range(4)]
+        return min(options, key=lambda v: abs(wrap_near(v, YAW_FORWARD) - YAW_FORWARD) + abs(v - yaw) * 1e-6)
+
+    def reach(self, hand: Hand, goal, seconds: float, gesture: str | None = None,
+              over: float | None = None, phase: Phase | None = None) -> Motion:
+        """A reaching arc to `goal` (6 drive values) whose mid-way palm height is at least `over`."""
+        goal = np.asarray(goal, float)
+        arc = 0.0
+        if over is not None:
+            mid = (hand.drive[2] + goal[2]) / 2
+            arc = max(0.0, over - mid)
+        return hand.move(goal, self.variation.t(seconds), gesture, arc * self.variation.amplitude
+                         if arc else 0.0, phase)
+
+    def rest(self, side: str | None = None, phase: Phase | None = None) -> Iterator[Motion]:
+        hand = self.hands[side or self.working_side]
+        rest = self.world.task.human.rest[hand.side]
+        yield self.reach(hand, [*rest, *palm_down()], RETREAT, "Empty", over=self.table() + EMPTY_TRAVEL,
+                         phase=phase or Phase("Empty", TRANSPORT_EMPTY))
+
+    def grasp(self, prop: Body, hold: bool, gesture: str | None = None) -> Iterator[Motion]:
+        """Reach over `prop`, come down on its grasp frame, close the hand and take it."""
+        hand, v, table = self.hand, self.variation, self.table()
+        gesture = gesture or GRASP_GESTURE.get(prop.name, DEFAULT_GRIP)
+        yaw = self.grasp_yaw(prop)
+        fingers = self._jittered(gesture)
+        if gesture in WRAP_GESTURES:
+            g = self.wrap_palm(prop, yaw, fingers)
+        else:
+            g = np.array(prop.link_pose("grasp").position)
+        g = g + np.array([*v.aim, 0.0])
+        above = [g[0], g[1], g[2] + 0.07, yaw, 0.0, 0.0]
+        yield self.reach(hand, above, REACH, "Empty", over=table + EMPTY_TRAVEL,
+                         phase=Phase("Empty", TRANSPORT_EMPTY))
+        yield Do(lambda: hand.body.set_collision_with(prop, False))
+        yield hand.move([*g, yaw, 0.0, 0.0], v.t(DESCEND), phase=Phase("Empty", GRASP))
+        yield hand.shape(gesture, v.t(CLOSE), Phase(gesture, GRASP), fingers)
+        yield Do(lambda: hand.attach(prop))
+        lift = hand.drive.copy()
+        yield hand.move(lift + [0, 0, 0.12 * v.amplitude, 0, 0, 0], v.t(LIFT),
+                        phase=Phase(gesture, TRANSPORT_LOADED))
+        if hold:
+            yield self.reach(hand, self.hold_point(prop), CARRY, phase=Phase(gesture, TRANSPORT_LOADED))
+            yield Wait(0.2 + v.pause, Phase(gesture, STOP))
+
+    def wrap_palm(self, prop: Body, yaw: float, fingers: np.ndarray) -> np.ndarray:
+        """Palm position for a wrapping grasp: fingertips just beyond the prop's far side,
+        a quarter of its height above its middle."""
+        lo, hi = prop.aabb()
+        centre, half = (lo + hi) / 2, (hi - lo) / 2
+        d = np.array([np.cos(yaw), np.sin(yaw)])
+        reach = abs(d[0]) * half[0] + abs(d[1]) * half[1]
+        tip_xy = centre[:2] + d * (reach + self.hand.finger_radius() + 0.002)
+        tip_z = centre[2] + 0.25 * half[2]
+        forward, up = self.hand.fingertip_offset(fingers)
+        return np.array([*(tip_xy - d * forward), tip_z - up])
+
+    def hold_point(self, prop: Body) -> np.ndarray:
+        """Where a grasped prop waits: above the inside area, in front of the human."""
+        inside = self.world.task.areas.inside
+        drop = self.palm_above_bottom(prop)
+        x, y = inside.centre[0] - 0.02, inside.min[1] + 0.05
+        return np.array([x, y, self.table() + HOLD_CLEARANCE + drop, *self.hand.drive[3:]])
+
+    def palm_above_bottom(self, prop: Body) -> float:
+        """How far the palm is above the lowest point of the held prop and the fingers."""
+        lowest = min(float(prop.aabb()[0][2]), self.hand.lowest_point())
+        return float(self.hand.palm().position[2] - lowest)
+
+    def put_down(self, prop: Body, to: str | None) -> Iterator[Motion]:
+        """Carry the held prop to a place (or its home) and let go of it there."""
+        hand, v, table = self.hand, self.variation, self.table()
+        carry = CARRY_GESTURE.get(prop.name, hand.gesture)
+        home = self.world.homes[prop.name]
+        going_home = to in ("home", None)
+        xy = home.position[:2] if going_home else self.world.task.places[to]
+        base_above_bottom = float(prop.pose().position[2] - prop.aabb()[0][2])
+        z = self.world.support_height(xy, exclude=prop.name) + base_above_bottom + 0.004
+        orientation = home.orientation if going_home else upright(prop.pose().orientation)
+        target = Pose((float(xy[0]), float(xy[1]), z), orientation)
+        low = hand.drive_holding(target)
+        above = low + [0, 0, 0.05, 0, 0, 0]
+        drop = self.palm_above_bottom(prop)
+        yield self.reach(hand, above, CARRY, carry, over=table + CARRY_CLEARANCE + drop,
+                         phase=Phase(carry, TRANSPORT_LOADED))
+        yield hand.move(low, v.t(LOWER), phase=Phase(carry, TRANSPORT_LOADED))
+        yield Until(lambda: np.abs(hand.measured_drive()[:3] - hand.drive[:3]).max() < 0.004, 0.4)
+        yield Do(hand.release)
+        # open while rising, so uncurling fingertips lift off instead of sweeping what is below
+        yield hand.move(low + [0, 0, 0.025, 0, 0, 0], v.t(OPEN), "Empty", phase=Phase("Empty", RELEASE),
+                        finger_goal=self._jittered("Empty"))
+        yield hand.move(low + [0, 0, 0.07, 0, 0, 0], v.t(LIFT), phase=Phase("Empty", RELEASE))
+        yield Do(lambda: hand.restore_contacts(prop))
+        yield from self.rest(phase=Phase("Empty", TRANSPORT_EMPTY))
+
+    def pour(self, pot: Body, cup: Body) -> Iterator[Motion]:
+        """Bring the spout over the cup, tilt the pot until water runs, tilt back."""
+        hand, v = self.hand, self.variation
+        mouth = np.array(cup.link_pose("opening").position)
+        yaw = yaw_of(pot.pose().orientation)
+        phase = Phase("GripTrans", TRANSPORT_LOADED)
+
+        def spout_at(height: float, tilt_deg: float) -> np.ndarray:
+            pose = from_euler((mouth[0], mouth[1], mouth[2] + height), pitch=np.radians(tilt_deg), yaw=yaw)
+            return hand.drive_holding(pose, link="spout")
+
+        drop = self.palm_above_bottom(pot)
+        # Come in high (the pot's bottom clears the rim), then tilt about the spout while
+        # lowering it, so that the pot's body swings up and back, away from the cup.
+        yield self.reach(hand, spout_at(0.17, 0), CARRY, "GripTrans", over=self.table() + CARRY_CLEARANCE + drop,
+                         phase=phase)
+        tilt = 75.0 * min(v.amplitude, 1.1)
+        for height, fraction in ((0.12, 0.45), (0.085, 0.75), (0.06, 1.0)):
+            yield hand.move(spout_at(height, tilt * fraction), v.t(0.35), phase=phase)
+        yield Wait(0.8 + v.pause, phase)
+        for height, fraction in ((0.09, 0.5), (0.17, 0.0)):
+            yield hand.move(spout_at(height, tilt * fraction), v.t(0.4), phase=phase)
+        yield self.reach(hand, self.hold_point(pot), CARRY, phase=phase)
+        yield Wait(0.2, Phase("GripTrans", STOP))
+
+    def spoon(self, spoon: Body, can: Body, cup: Body) -> Iterator[Motion]:
+        """Dip the spoon into the can, carry the powder to the cup and turn it over."""
+        hand, v = self.hand, self.variation
+        can_mouth = np.array(can.link_pose("opening").position)
+        powder = np.array(can.link_pose("powder").position)
+        cup_mouth = np.array(cup.link_pose("opening").position)
+        yaw = yaw_of(spoon.pose().orientation)
+        phase = Phase("Spoon", TRANSPORT_LOADED)
+
+        def bowl_at(point, pitch: float = 0.0, roll: float = 0.0) -> np.ndarray:
+            return hand.drive_holding(from_euler(point, roll=roll, pitch=pitch, yaw=yaw), link="bowl")
+
+        drop = self.palm_above_bottom(spoon)
+        yield self.reach(hand, bowl_at(can_mouth + [0, 0, 0.06]), CARRY, "Spoon",
+                         over=self.table() + CARRY_CLEARANCE + drop, phase=phase)
+        yield Do(lambda: (spoon.set_collision_with(can, False), hand.body.set_collision_with(can, False)))
+        yield hand.move(bowl_at(powder + [0, 0, 0.006], pitch=0.6), v.t(0.6), phase=phase)
+        yield Wait(0.3 + v.pause, phase)
+        yield hand.move(bowl_at(can_mouth + [0, 0, 0.06]), v.t(0.6), phase=phase)
+        yield Do(lambda: (spoon.set_collision_with(can, True), hand.body.set_collision_with(can, True)))
+        above_cup = cup_mouth + [0, 0, 0.075]  # high enough for the turning fingers to clear the rim
+        yield self.reach(hand, bowl_at(above_cup), CARRY * 0.8, phase=phase)
+        yield hand.move(bowl_at(above_cup, roll=-1.7), v.t(0.5), phase=phase)
+        yield Wait(0.3, phase)
+        yield hand.move(bowl_at(above_cup + [0, 0, 0.01]), v.t(0.45), phase=phase)
+        yield self.reach(hand, self.hold_point(spoon), CARRY, phase=phase)
+        yield Wait(0.2, Phase("Spoon", STOP))
+
+    def _jittered(self, gesture: str) -> np.ndarray:
+        return gesture_vector(gesture, self.variation.jitter, self.rng)
+

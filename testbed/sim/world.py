@@ -1,0 +1,364 @@
+"""The tabletop world: one PyBullet scene built from a validated task, stepped at 240 Hz.
+
+`World.build(task)` loads the table, the props, the hands, the robot arm and the bear in a
+`p.DIRECT` client (no display), addresses every body by name, and hands out snapshots (poses
+and the ground-truth task state for scoring), overhead camera frames and a command queue.
+A model that fails to load tears the whole scene down and raises BadInput: there is never a
+half-built scene. The same seed gives the same motions, bit for bit.
+"""
+
+from __future__ import annotations
+
+import heapq
+from collections import deque
+from itertools import count
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pybullet as p
+
+from testbed.errors import BadInput, Problem
+from testbed.sim.bodies import Body
+from testbed.sim.camera import OverheadCamera
+from testbed.sim.containers import Container, ContainerPhysics
+from testbed.sim.hand import Hand, palm_down
+from testbed.sim.human import SimulatedHuman
+from testbed.sim.snapshot import BodyState, CameraFrame, Pose, Snapshot, TaskState
+from testbed.sim.task_state import read_task_state
+from testbed.tasks.loader import load_task, resolve_model
+from testbed.tasks.spec import NAMED_COLOURS, CameraSpec, Task
+
+PHYSICS_HZ = 240
+DT = 1.0 / PHYSICS_HZ
+GRAVITY = -9.81
+INSIDE_AREA_COLOUR = (0.70, 0.76, 0.70, 1.0)
+
+
+@dataclass(frozen=True)
+class HumanAction:
+    """Command: the simulated human performs a task action (`place blue`, `Pu toy_car`)."""
+
+    name: str
+
+
+@dataclass(frozen=True)
+class RobotAssist:
+    """Command: the robot arm picks `prop` and puts it at `to` (a place name, or 'home')."""
+
+    prop: str
+    to: str
+
+
+@dataclass(frozen=True)
+class BearBehaviour:
+    """Command: the bear performs an HBKN behaviour on a target (or looks at it)."""
+
+    behaviour: str
+    target: str | None = None
+
+
+@dataclass(frozen=True)
+class Event:
+    """Something the world reports to whoever drives it: refused commands, finished actions."""
+
+    time: float
+    kind: str  # 'refused', 'started', 'finished', 'content'
+    message: str
+
+
+class World:
+    """Build with `World.build(task_or_name, seed)`; close with `close()` (or use `with`)."""
+
+    def __init__(self, task: Task, seed: int, client: int, bodies: dict[str, Body],
+                 camera: OverheadCamera):
+        self.task, self.seed, self.client = task, seed, client
+        self.bodies = bodies
+        self.props = {p_.name: bodies[p_.name] for p_ in task.props}
+        self.camera = camera
+        self.step_count = 0
+        self.events: list[Event] = []
+        self.queue: deque = deque()
+        self._timers: list[tuple[float, int, object]] = []
+        self._timer_ids = count()
+        streams = np.random.SeedSequence(seed).spawn(3)
+        self.homes = {name: body.pose() for name, body in self.props.items()}
+        hands = {side: Hand(bodies[f"hand_{side}"], side, client) for side in task.human.hands}
+        for side, hand in hands.items():
+            hand.place(task.human.rest[side], palm_down())
+        self.human = SimulatedHuman(self, hands, task.human.working_hand
+                                    if task.human.working_hand in hands else next(iter(hands)),
+                                    np.random.default_rng(streams[0]))
+        self.containers = _container_physics(task, self.props)
+        from testbed.sim.bear import BearRobot
+        from testbed.sim.robot import RobotArm
+
+        self.robot = RobotArm(self, bodies["robot"], np.random.default_rng(streams[1])) if "robot" in bodies else None
+        self.bear = BearRobot(self, bodies["bear"], np.random.default_rng(streams[2])) if "bear" in bodies else None
+
+    # ------------------------------------------------------------------ building
+
+    @classmethod
+    def build(cls, task: Task | str | Path, seed: int = 0, camera: CameraSpec | None = None) -> "World":
+        if not isinstance(task, Task):
+            task = load_task(task)
+        if camera is not None:
+            task = _with_camera(task, camera)
+        client = p.connect(p.DIRECT)
+        try:
+            p.setPhysicsEngineParameter(fixedTimeStep=DT, numSolverIterations=40, deterministicOverlappingPairs=1,
+                                        physicsClientId=client)
+            p.setGravity(0, 0, GRAVITY, physicsClientId=client)
+            bodies = _load_bodies(task, client)
+            cam = OverheadCamera(client, task.camera, task.table.height, {n: b.uid for n, b in bodies.items()})
+            world = cls(task, seed, client, bodies, cam)
+            world._settle()
+        except BaseException:
+            p.disconnect(client)
+            raise
+        return world
+
+    def _settle(self, seconds: float = 0.4) -> None:
+        """Let the props come to rest on the table before anything happens."""
+        for _ in range(int(seconds * PHYSICS_HZ)):
+            self.step()
+        self.step_count = 0
+        self.homes = {name: body.pose() for name, body in self.props.items()}
+
+    def close(self) -> None:
+        if self.client is not None and p.isConnected(self.client):
+            p.disconnect(self.client)
+        self.client = None
+
+    def __enter__(self) -> "World":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # ------------------------------------------------------------------ time
+
+    @property
+    def time(self) -> float:
+        return self.step_count * DT
+
+    def step(self, n: int = 1) -> None:
+        """Advance physics by `n` ticks of 1/240 s; commands start when their actor is free."""
+        for _ in range(n):
+            self._drain()
+            now = self.time
+            self.human.tick(now)
+            if self.robot is not None:
+                self.robot.tick(now)
+            if self.bear is not None:
+                self.bear.tick(now)
+            p.stepSimulation(physicsClientId=self.client)
+            self.step_count += 1
+            while self._timers and self._timers[0][0] <= self.time + 1e-9:
+                heapq.heappop(self._timers)[2]()
+            held = {h for h in self.human.holding().values() if h}
+            self.containers.step(DT, held)
+            while self.containers.events:
+                container, what, source = self.containers.events.pop(0)
+                self.events.append(Event(self.time, "content", f"{what} into {container} from {source}"))
+
+    def advance(self, seconds: float, on_frame=None) -> None:
+        """Step for `seconds`; render a frame whenever the camera is due and pass it on."""
+        for _ in range(int(round(seconds * PHYSICS_HZ))):
+            self.step()
+            if on_frame is not None and self.camera.due(self.time):
+                on_frame(self.render())
+
+    def after(self, seconds: float, effect) -> None:
+        """Run `effect()` once, `seconds` of simulated time from now (after that step)."""
+        heapq.heappush(self._timers, (self.time + seconds, next(self._timer_ids), effect))
+
+    @property
+    def idle(self) -> bool:
+        busy = self.human.busy or (self.robot is not None and self.robot.busy) or (
+            self.bear is not None and self.bear.busy)
+        return not busy and not self.queue
+
+    def run_until_idle(self, timeout: float = 60.0, on_frame=None) -> None:
+        end = self.time + timeout
+        while not self.idle:
+            if self.time >= end:
+                raise TimeoutError(f"world still busy after {timeout} s")
+            self.step()
+            if on_frame is not None and self.camera.due(self.time):
+                on_frame(self.render())
+
+    # ------------------------------------------------------------------ commands
+
+    def submit(self, command) -> None:
+        """Queue a command; it starts when its actor is free (refusals become events)."""
+        self.queue.append(command)
+
+    def perform(self, action: str, timeout: float = 60.0, on_frame=None) -> None:
+        """Do one human action now and step until the world is idle (BadInput if refused)."""
+        self.human.start(action)
+        self.events.append(Event(self.time, "started", action))
+        self.run_until_idle(timeout, on_frame)
+        self.events.append(Event(self.time, "finished", action))
+
+    def _drain(self) -> None:
+        pending = deque()
+        while self.queue:
+            command = self.queue.popleft()
+            actor = self._actor(command)
+            if actor is not None and actor.busy:
+                pending.append(command)
+                continue
+            try:
+                self._start(command)
+                self.events.append(Event(self.time, "started", _describe(command)))
+            except BadInput as err:
+                self.events.append(Event(self.time, "refused", err.message))
+        self.queue = pending
+
+    def _actor(self, command):
+        if isinstance(command, HumanAction):
+            return self.human
+        if isinstance(command, RobotAssist):
+            return self.robot
+        if isinstance(command, BearBehaviour):
+            return self.bear
+        return None
+
+    def _start(self, command) -> None:
+        if isinstance(command, HumanAction):
+            self.human.start(command.name)
+        elif isinstance(command, RobotAssist):
+            if self.robot is None:
+                raise BadInput("robot assist", Problem("robot", f"a robot in task {self.task.name}", "none"))
+            self.robot.start(command.prop, command.to)
+        elif isinstance(command, BearBehaviour):
+            if self.bear is None:
+                raise BadInput("bear behaviour", Problem("bear", f"a bear in task {self.task.name}", "none"))
+            self.bear.start(command.behaviour, command.target)
+        else:
+            raise BadInput("command", Problem("command", "a HumanAction, RobotAssist or BearBehaviour",
+                                              type(command).__name__))
+
+    # ------------------------------------------------------------------ sensing
+
+    def render(self) -> CameraFrame:
+        return self.camera.render(self.time)
+
+    def task_state(self) -> TaskState:
+        return read_task_state(self)
+
+    def snapshot(self) -> Snapshot:
+        states = {name: BodyState(name, body.pose(), body.all_link_poses()) for name, body in self.bodies.items()}
+        return Snapshot(self.step_count, self.time, states, self.task_state())
+
+    def support_height(self, xy, exclude: str | None = None) -> float:
+        """Height of the surface at (x, y): the table, or the top of a prop standing there."""
+        top = self.task.table.height
+        held = set(self.human.holding().values())
+        for name, body in self.props.items():
+            if name == exclude or name in held:
+                continue
+            lo, hi = body.aabb()
+            if lo[0] + 0.005 <= xy[0] <= hi[0] - 0.005 and lo[1] + 0.005 <= xy[1] <= hi[1] - 0.005:
+                top = max(top, float(hi[2]))
+        return top
+
+
+# ---------------------------------------------------------------------------- helpers
+
+
+def _describe(command) -> str:
+    if isinstance(command, HumanAction):
+        return command.name
+    if isinstance(command, RobotAssist):
+        return f"robot: {command.prop} to {command.to}"
+    return f"bear: {command.behaviour} {command.target or ''}".strip()
+
+
+def _with_camera(task: Task, camera: CameraSpec) -> Task:
+    from dataclasses import replace
+
+    return replace(task, camera=camera)
+
+
+def _rgba(colour) -> tuple[float, float, float, float] | None:
+    if colour is None:
+        return None
+    rgb = NAMED_COLOURS[colour] if isinstance(colour, str) else tuple(colour)
+    return tuple(rgb) + ((1.0,) if len(rgb) == 3 else ())
+
+
+def _load(client: int, field: str, model: str, task: Task, **kwargs) -> int:
+    path = resolve_model(model)
+    try:
+        return p.loadURDF(str(path), physicsClientId=client, **kwargs)
+    except p.error as err:
+        raise BadInput(task.path, Problem(field, f"a URDF PyBullet can load ({model})", str(err))) from None
+
+
+def _load_bodies(task: Task, client: int) -> dict[str, Body]:
+    """Every body of the scene, by name. Raises BadInput (the caller disconnects)."""
+    from testbed.tasks.urdf_extent import urdf_extent
+
+    bodies: dict[str, Body] = {}
+    flags = p.URDF_USE_INERTIA_FROM_FILE
+    uid = _load(client, "floor", "floor.urdf", task, useFixedBase=True, flags=flags)
+    bodies["floor"] = Body.wrap("floor", uid, client)
+    uid = _load(client, "table.model", task.table.model, task, useFixedBase=True, flags=flags)
+    bodies["table"] = Body.wrap("table", uid, client)
+    bodies["inside_area"] = _area_marker(task, client)
+    for k, prop in enumerate(task.props):
+        ext = urdf_extent(str(resolve_model(prop.model)))
+        z = task.table.height - ext.lo[2] + 0.0005
+        orn = p.getQuaternionFromEuler([0, 0, np.radians(prop.yaw)])
+        uid = _load(client, f"props[{k}].model", prop.model, task, basePosition=[*prop.position, z],
+                    baseOrientation=orn, flags=flags)
+        body = Body.wrap(prop.name, uid, client)
+        body.free_joints()
+        rgba = _rgba(prop.colour)
+        if rgba is not None:
+            p.changeVisualShape(uid, -1, rgbaColor=list(rgba), physicsClientId=client)
+        bodies[prop.name] = body
+    for side in task.human.hands:
+        uid = _load(client, "human.hands", f"hand_{side}.urdf", task, useFixedBase=True, flags=flags)
+        bodies[f"hand_{side}"] = Body.wrap(f"hand_{side}", uid, client)
+    for key in ("robot", "bear"):
+        agent = getattr(task, key)
+        if agent is None:
+            continue
+        orn = p.getQuaternionFromEuler([0, 0, np.radians(agent.yaw)])
+        uid = _load(client, f"{key}.model", agent.model, task, basePosition=[*agent.base, task.table.height],
+                    baseOrientation=orn, useFixedBase=True, flags=flags)
+        bodies[key] = Body.wrap(key, uid, client)
+    return bodies
+
+
+def _area_marker(task: Task, client: int) -> Body:
+    """The inside area, drawn on the table top (visual only)."""
+    inside = task.areas.inside
+    half = [(inside.max[0] - inside.min[0]) / 2, (inside.max[1] - inside.min[1]) / 2, 0.0005]
+    visual = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=list(INSIDE_AREA_COLOUR),
+                                 physicsClientId=client)
+    uid = p.createMultiBody(0, -1, visual, basePosition=[*inside.centre, task.table.height + 0.0006],
+                            physicsClientId=client)
+    return Body.wrap("inside_area", uid, client)
+
+
+def _container_physics(task: Task, props: dict[str, Body]) -> ContainerPhysics:
+    from testbed.tasks.urdf_extent import urdf_extent
+
+    containers, pourers, sources, spoons = {}, {}, {}, {}
+    for spec in task.props:
+        body = props[spec.name]
+        radius = (urdf_extent(str(resolve_model(spec.model))).hi[0])
+        if spec.content is not None:
+            colour = tuple(p.getVisualShapeData(body.uid, physicsClientId=body.client)[0][7])
+            containers[spec.name] = Container(body, spec.content, radius, colour)
+        if spec.supplies == "water" and "spout" in body.links:
+            pourers[spec.name] = body
+        if spec.supplies == "coffee_powder":
+            sources[spec.name] = (body, radius)
+        if "bowl" in body.links:
+            spoons[spec.name] = body
+    return ContainerPhysics(containers, pourers, sources, spoons)

@@ -1,0 +1,365 @@
+"""Load and validate a task file as a whole, before anything is built.
+
+`load_task` reads `tasks/<name>/task.yaml` (or a path), validates its types with pydantic,
+merges any `include`d tasks, then checks what types cannot: model files exist and are URDFs,
+props stand on the table, inside an area, clear of each other and of the robot and the bear,
+and every action names real props and places. All problems are collected and raised as one
+`BadInput` naming the file and each field; nothing half-loaded is ever returned.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+from pydantic import TypeAdapter, ValidationError
+
+from testbed.errors import BadInput, Problem
+from testbed.paths import URDF_DIR, tasks_dir
+from testbed.tasks.spec import (
+    BEHAVIOURS, MOTIONS, NAMED_COLOURS, Action, ActionSpec, AreasSpec, CameraSpec, HumanSpec,
+    PropSpec, TableSpec, Task, TaskFile,
+)
+from testbed.tasks.urdf_extent import UrdfError, urdf_extent
+
+TASK_FILE = "task.yaml"
+_ADAPTER = TypeAdapter(TaskFile)
+
+
+def available_tasks() -> list[str]:
+    root = tasks_dir()
+    return sorted(p.name for p in root.iterdir() if (p / TASK_FILE).is_file()) if root.is_dir() else []
+
+
+def task_path(name_or_path: str | Path) -> Path:
+    """The task file for a task name (`cube_stacking`) or a path to a task folder or file."""
+    candidate = Path(name_or_path)
+    if candidate.is_dir() and (candidate / TASK_FILE).is_file():
+        return candidate / TASK_FILE
+    if candidate.is_file():
+        return candidate
+    named = tasks_dir() / str(name_or_path) / TASK_FILE
+    if named.is_file():
+        return named
+    raise BadInput("--task", Problem("", f"a task name (one of: {', '.join(available_tasks())}) "
+                                             "or a path to a task file", repr(str(name_or_path))))
+
+
+def resolve_model(model: str) -> Path | None:
+    """A model file: the project's urdf/ first, then the models that ship with pybullet."""
+    own = URDF_DIR / model
+    if own.is_file():
+        return own
+    import pybullet_data  # a data-only package: importing it does not start pybullet
+
+    shipped = Path(pybullet_data.getDataPath()) / model
+    return shipped if shipped.is_file() else None
+
+
+def load_task(name_or_path: str | Path) -> Task:
+    """Read, merge and validate a task; raise BadInput with every problem found."""
+    path = task_path(name_or_path)
+    sections = _merged_sections(path, chain=())
+    problems: list[Problem] = []
+    task = _check(path, sections, problems)
+    if problems:
+        raise BadInput(path, problems)
+    return task
+
+
+# --------------------------------------------------------------------------- reading
+
+
+def _read(path: Path) -> TaskFile:
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f"line {mark.line + 1}" if mark else ""
+        raise BadInput(path, Problem(where, "valid YAML", str(getattr(err, "problem", err)))) from None
+    except OSError as err:
+        raise BadInput(path, Problem("", "a readable file", err.strerror)) from None
+    if not isinstance(data, dict):
+        raise BadInput(path, Problem("", "a mapping of task fields (name, props, actions, ...)",
+                                     type(data).__name__))
+    try:
+        return _ADAPTER.validate_python(data)
+    except ValidationError as err:
+        raise BadInput(path, [_problem(e) for e in err.errors()]) from None
+
+
+def _problem(error: dict[str, Any]) -> Problem:
+    """Turn one pydantic error into 'field: expected ..., got ...'."""
+    loc = _dotted(error["loc"])
+    kind, msg = error["type"], error["msg"]
+    if kind == "missing":
+        return Problem(loc, "this field (it is required)")
+    if kind == "extra_forbidden":
+        return Problem(loc, "no such field here (misspelt?)", repr(error.get("input")))
+    expected = msg[0].lower() + msg[1:] if msg else kind
+    expected = expected.replace("input should be ", "")
+    return Problem(loc, expected, repr(error.get("input")))
+
+
+def _dotted(loc: tuple) -> str:
+    out = ""
+    for part in loc:
+        if isinstance(part, int):
+            out += f"[{part}]"
+        elif part in ("function-after", "function-plain", "tagged-union") or "[" in str(part):
+            continue  # pydantic's union branch names
+        else:
+            out += ("." if out else "") + str(part)
+    return out
+
+
+_SINGLE = ("table", "areas", "camera", "human", "robot", "bear")
+
+
+def _merged_sections(path: Path, chain: tuple[Path, ...]) -> dict[str, Any]:
+    """The file's sections with its includes merged in (own values win; includes must agree)."""
+    if path.resolve() in chain:
+        cycle = " -> ".join(p.parent.name for p in (*chain, path.resolve()))
+        raise BadInput(path, Problem("include", "no include cycle", cycle))
+    spec = _read(path)
+    merged: dict[str, Any] = {"name": spec.name, "description": spec.description, "places": {},
+                              "props": [], "actions": [], "sources": {}}
+    for key in _SINGLE:
+        merged[key] = None
+    for k, name in enumerate(spec.include):
+        try:
+            inc_path = task_path(name)
+        except BadInput:
+            raise BadInput(path, Problem(f"include[{k}]", f"a task name (one of: "
+                                         f"{', '.join(available_tasks())})", repr(name))) from None
+        inc = _merged_sections(inc_path, (*chain, path.resolve()))
+        for key in _SINGLE:
+            if inc[key] is None:
+                continue
+            if merged[key] is not None and merged[key] != inc[key] and getattr(spec, key) is None:
+                raise BadInput(path, Problem(key, f"the included tasks to agree on '{key}' (or this "
+                                             f"file to set it)", f"{merged['sources'][key]} and {name} differ"))
+            merged[key] = inc[key]
+            merged["sources"][key] = name
+        merged["places"].update(inc["places"])
+        merged["props"] += inc["props"]
+        merged["actions"] += inc["actions"]
+    for key in _SINGLE:
+        own = getattr(spec, key)
+        if own is not None:
+            merged[key] = own
+    merged["places"].update(spec.places)
+    merged["props"] += [(str(path), k, p) for k, p in enumerate(spec.props)]
+    merged["actions"] += [(str(path), k, a) for k, a in enumerate(spec.actions)]
+    return merged
+
+
+# --------------------------------------------------------------------------- checking
+
+
+def _where(origin: tuple[str, int, Any], path: Path, section: str) -> str:
+    file, k, item = origin
+    name = getattr(item, "name", "")
+    label = f"{section}[{k}] ({name})" if name else f"{section}[{k}]"
+    return label if file == str(path) else f"{label} from {Path(file).parent.name}"
+
+
+def _check(path: Path, s: dict[str, Any], problems: list[Problem]) -> Task:
+    table: TableSpec = s["table"] or TableSpec()
+    if s["areas"] is None:
+        problems.append(Problem("areas", "the inside and outside areas (areas.inside, areas.outside)"))
+    areas: AreasSpec | None = s["areas"]
+    half = np.array(table.size) / 2
+    if resolve_model(table.model) is None:
+        problems.append(Problem("table.model", "a model file in urdf/ or pybullet_data", repr(table.model)))
+    if areas is not None:
+        for name in ("inside", "outside"):
+            rect = getattr(areas, name)
+            if not (rect.min[0] < rect.max[0] and rect.min[1] < rect.max[1]):
+                problems.append(Problem(f"areas.{name}", "min below max in x and y", f"{rect.min}..{rect.max}"))
+            if not (abs(np.array(rect.min)) <= half + 1e-9).all() or not (abs(np.array(rect.max)) <= half + 1e-9).all():
+                problems.append(Problem(f"areas.{name}", f"a rectangle on the {table.size[0]} x "
+                                        f"{table.size[1]} m table top", f"{rect.min}..{rect.max}"))
+        if not (areas.outside.contains(*areas.inside.min) and areas.outside.contains(*areas.inside.max)):
+            problems.append(Problem("areas.inside", "a rectangle within areas.outside"))
+    for name, xy in s["places"].items():
+        if not (abs(np.array(xy)) <= half).all():
+            problems.append(Problem(f"places.{name}", "a point on the table top", str(xy)))
+
+    footprints: list[tuple[str, np.ndarray]] = []
+    for key in ("robot", "bear"):
+        agent = s[key]
+        if agent is None:
+            continue
+        model = resolve_model(agent.model)
+        if model is None:
+            problems.append(Problem(f"{key}.model", "a model file in urdf/ or pybullet_data", repr(agent.model)))
+            continue
+        try:
+            ext = urdf_extent(str(model), base_link_only=True)
+        except UrdfError as err:
+            problems.append(Problem(f"{key}.model", "a readable URDF", str(err)))
+            continue
+        footprints.append((key, ext.footprint(*agent.base, agent.yaw)))
+
+    names: dict[str, str] = {}
+    props: list[PropSpec] = []
+    for origin in s["props"]:
+        prop: PropSpec = origin[2]
+        where = _where(origin, path, "props")
+        if prop.name in names:
+            problems.append(Problem(f"{where}.name", "a name no other prop has", f"{prop.name!r}, "
+                                    f"also {names[prop.name]}"))
+            continue
+        names[prop.name] = where
+        props.append(prop)
+        _check_colour(prop, where, problems)
+        model = resolve_model(prop.model)
+        if model is None:
+            problems.append(Problem(f"{where}.model", "a model file in urdf/ (or pybullet_data)", repr(prop.model)))
+            continue
+        try:
+            ext = urdf_extent(str(model))
+        except UrdfError as err:
+            problems.append(Problem(f"{where}.model", "a readable URDF", f"{prop.model}: {err}"))
+            continue
+        poly = ext.footprint(*prop.position, prop.yaw)
+        if not (np.abs(poly) <= half + 1e-9).all():
+            problems.append(Problem(f"{where}.position", f"a place where the whole prop stands on the "
+                                    f"table top (|x| <= {half[0]}, |y| <= {half[1]})", str(prop.position)))
+        elif areas is not None and not areas.outside.contains(*prop.position):
+            problems.append(Problem(f"{where}.position", "a point inside areas.outside or areas.inside",
+                                    str(prop.position)))
+        for other, other_poly in footprints:
+            if _overlap(poly, other_poly):
+                problems.append(Problem(f"{where}.position", f"a place clear of {other}", str(prop.position)))
+        footprints.append((f"prop {prop.name}", poly))
+
+    actions = _expand_actions(path, s, names, problems)
+    if not actions:
+        problems.append(Problem("actions", "at least one action"))
+    if problems:
+        return None  # type: ignore[return-value]
+    return Task(name=s["name"], description=s["description"], path=str(path), table=table,
+                areas=areas, places=dict(s["places"]), camera=s["camera"] or CameraSpec(),
+                human=s["human"] or HumanSpec(), robot=s["robot"], bear=s["bear"],
+                props=tuple(props), actions=actions)
+
+
+def _check_colour(prop: PropSpec, where: str, problems: list[Problem]) -> None:
+    c = prop.colour
+    if c is None:
+        return
+    if isinstance(c, str):
+        if c not in NAMED_COLOURS:
+            problems.append(Problem(f"{where}.colour", f"a colour name ({', '.join(NAMED_COLOURS)}) "
+                                    "or [r, g, b] in 0..1", repr(c)))
+    elif not all(0.0 <= v <= 1.0 for v in c):
+        problems.append(Problem(f"{where}.colour", "[r, g, b] or [r, g, b, a] with values in 0..1", str(c)))
+
+
+def _overlap(a: np.ndarray, b: np.ndarray, tolerance: float = 1e-3) -> bool:
+    """Separating-axis test for two convex polygons; touching within `tolerance` is fine."""
+    for poly in (a, b):
+        edges = np.roll(poly, -1, axis=0) - poly
+        for edge in edges:
+            axis = np.array([-edge[1], edge[0]])
+            norm = np.linalg.norm(axis)
+            if norm == 0:
+                continue
+            axis /= norm
+            pa, pb = a @ axis, b @ axis
+            if pa.max() <= pb.min() + tolerance or pb.max() <= pa.min() + tolerance:
+                return False
+    return True
+
+
+def _expand_actions(path: Path, s: dict[str, Any], props: dict[str, str],
+                    problems: list[Problem]) -> dict[str, Action]:
+    by_name = {p[2].name: p[2] for p in s["props"]}
+    actions: dict[str, Action] = {}
+    for origin in s["actions"]:
+        spec: ActionSpec = origin[2]
+        where = _where(origin, path, "actions")
+        params = MOTIONS[spec.motion]
+        templated = "{target}" in spec.name
+        if templated and spec.targets is None:
+            problems.append(Problem(f"{where}.targets", "the props that {target} stands for"))
+            continue
+        if not templated and spec.targets is not None:
+            problems.append(Problem(f"{where}.name", "a name with {target} in it, since targets is given",
+                                    repr(spec.name)))
+            continue
+        if spec.targets is None:
+            pairs = [(spec.name, spec.target)]
+        elif isinstance(spec.targets, dict):
+            pairs = [(spec.name.replace("{target}", word), prop) for word, prop in spec.targets.items()]
+        else:
+            pairs = [(spec.name.replace("{target}", prop), prop) for prop in spec.targets]
+        for name, target in pairs:
+            action = Action(name=" ".join(name.split()), motion=spec.motion, target=target, to=spec.to,
+                            into=spec.into, source=spec.source, behaviour=spec.behaviour)
+            bad = _check_action(action, params, by_name, s["places"], where)
+            if bad:
+                problems.extend(bad)
+                continue
+            if action.name in actions and actions[action.name] != action:
+                problems.append(Problem(f"{where}.name", "a name no other action has", repr(action.name)))
+                continue
+            actions[action.name] = action
+    return actions
+
+
+def _check_action(a: Action, params: tuple[str, ...], props: dict[str, PropSpec],
+                  places: dict[str, Any], where: str) -> list[Problem]:
+    out: list[Problem] = []
+    for key in ("target", "to", "into", "source", "behaviour"):
+        value = getattr(a, key)
+        if key in params and value is None:
+            out.append(Problem(f"{where}.{key if key != 'target' else 'target(s)'}",
+                               f"a {key} for a '{a.motion}' action"))
+        elif key not in params and value is not None:
+            out.append(Problem(f"{where}.{key}", f"nothing: a '{a.motion}' action takes only "
+                               f"{', '.join(params) or 'no parameters'}", repr(value)))
+    if out:
+        return out
+    for key in ("target", "into", "source"):
+        value = getattr(a, key)
+        if value is not None and value not in props:
+            out.append(Problem(f"{where}.{key}", f"a prop of this task ({', '.join(props)})", repr(value)))
+    if out:
+        return out
+    if a.to is not None and a.to != "home" and a.to not in places:
+        out.append(Problem(f"{where}.to", f"'home' or a place ({', '.join(places) or 'none defined'})",
+                           repr(a.to)))
+    if a.motion == "pour" and props[a.target].supplies != "water":
+        out.append(Problem(f"{where}.target", "a prop that supplies water", repr(a.target)))
+    if a.motion == "spoon" and props[a.source].supplies != "coffee_powder":
+        out.append(Problem(f"{where}.source", "a prop that supplies coffee_powder", repr(a.source)))
+    if a.motion in ("pour", "spoon") and props[a.into].content is None:
+        out.append(Problem(f"{where}.into", "a container (a prop with a content)", repr(a.into)))
+    if a.motion in ("stack", "unstack") and not props[a.target].stackable:
+        out.append(Problem(f"{where}.target", "a stackable prop", repr(a.target)))
+    if a.behaviour is not None and a.behaviour not in BEHAVIOURS:
+        out.append(Problem(f"{where}.behaviour", f"one of {', '.join(BEHAVIOURS)}", repr(a.behaviour)))
+    return out
+
+
+def as_dict(task: Task) -> dict[str, Any]:
+    """A plain-data view of a task (for --json output)."""
+    return dataclasses.asdict(task)
+
+
+def with_camera_size(task: Task, width: int | None, height: int | None, source: str = "--width/--height") -> Task:
+    """The task with its overhead camera resized (BadInput outside 16..2048 pixels)."""
+    if width is None and height is None:
+        return task
+    try:
+        camera = dataclasses.replace(task.camera, width=width or task.camera.width,
+                                     height=height or task.camera.height)
+    except ValidationError:
+        raise BadInput(source, Problem("", "16..2048 pixels", f"{width} x {height}")) from None
+    return dataclasses.replace(task, camera=camera)

@@ -1,0 +1,87 @@
+"""Scripted scenarios: `tasks/<task>/scenarios/<name>.yaml`, a seed and a list of steps.
+
+    task: cube_stacking
+    seed: 3
+    steps:
+      - expect: place blue
+      - human: place blue
+        expect: place green
+
+A step's `human` action is performed by the simulated human; `expect` is the suggestion the
+intention model should then give (checked by `testbed scenario run`). Validated on load like
+a task file: unknown actions are an error naming the step.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+from pydantic import ConfigDict, Field, TypeAdapter, ValidationError
+from pydantic.dataclasses import dataclass
+
+from testbed.errors import BadInput, Problem
+from testbed.tasks.loader import _problem, load_task
+from testbed.tasks.spec import Task
+
+_STRICT = ConfigDict(extra="forbid", frozen=True)
+
+
+@dataclass(config=_STRICT)
+class Step:
+    human: str | None = None
+    expect: str | None = None
+
+
+@dataclass(config=_STRICT)
+class ScenarioFile:
+    task: str
+    seed: int = 0
+    description: str = ""
+    steps: list[Step] = Field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class Scenario:
+    path: str
+    name: str
+    task: Task
+    seed: int
+    description: str
+    steps: tuple[Step, ...]
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    file = Path(path)
+    try:
+        data = yaml.safe_load(file.read_text())
+    except OSError as err:
+        raise BadInput(file, Problem("", "a readable scenario file", err.strerror)) from None
+    except yaml.YAMLError as err:
+        raise BadInput(file, Problem("", "valid YAML", str(getattr(err, "problem", err)))) from None
+    if not isinstance(data, dict):
+        raise BadInput(file, Problem("", "a mapping with task, seed and steps", type(data).__name__))
+    try:
+        spec = TypeAdapter(ScenarioFile).validate_python(data)
+    except ValidationError as err:
+        raise BadInput(file, [_problem(e) for e in err.errors()]) from None
+    task_ref = spec.task
+    sibling = file.parent.parent / "task.yaml"
+    if sibling.is_file() and sibling.parent.name == spec.task:
+        task_ref = str(sibling)
+    try:
+        task = load_task(task_ref)
+    except BadInput as err:
+        raise BadInput(file, Problem("task", "a task that loads", err.message)) from None
+    problems = []
+    for k, step in enumerate(spec.steps):
+        if step.human is None and step.expect is None:
+            problems.append(Problem(f"steps[{k}]", "a 'human' action and/or an 'expect'ed suggestion"))
+        for key in ("human", "expect"):
+            value = getattr(step, key)
+            if value is not None and " ".join(value.split()) not in task.actions:
+                problems.append(Problem(f"steps[{k}].{key}", f"an action of task {task.name} "
+                                        f"({', '.join(task.actions)})", repr(value)))
+    if problems:
+        raise BadInput(file, problems)
+    return Scenario(str(file), file.stem, task, spec.seed, spec.description, tuple(spec.steps))
