@@ -191,7 +191,16 @@ class World:
     # ------------------------------------------------------------------ commands
 
     def submit(self, command) -> None:
-        """Queue a command; it starts when its actor is free (refusals become events)."""
+        """Queue a command; it starts when its actor is free. A command that can never run
+        (an unknown action) raises BadInput at once; one that is impossible when its turn
+        comes (a cube not on top) becomes a 'refused' event."""
+        if isinstance(command, HumanAction) and " ".join(command.name.split()) not in self.task.actions:
+            raise BadInput(f"action {command.name!r}", Problem(
+                "action", f"an action of task {self.task.name} ({', '.join(self.task.actions)})",
+                repr(command.name)))
+        if not isinstance(command, (HumanAction, RobotAssist, BearBehaviour)):
+            raise BadInput("command", Problem("command", "a HumanAction, RobotAssist or BearBehaviour",
+                                              type(command).__name__))
         self.queue.append(command)
 
     def perform(self, action: str, timeout: float = 60.0, on_frame=None) -> None:
@@ -299,7 +308,7 @@ def _load(client: int, field: str, model: str, task: Task, **kwargs) -> int:
 
 def _load_bodies(task: Task, client: int) -> dict[str, Body]:
     """Every body of the scene, by name. Raises BadInput (the caller disconnects)."""
-    from testbed.tasks.urdf_extent import urdf_extent
+    from testbed.tasks.urdf_extent import UrdfError, urdf_extent
 
     bodies: dict[str, Body] = {}
     flags = p.URDF_USE_INERTIA_FROM_FILE
@@ -309,7 +318,10 @@ def _load_bodies(task: Task, client: int) -> dict[str, Body]:
     bodies["table"] = Body.wrap("table", uid, client)
     bodies["inside_area"] = _area_marker(task, client)
     for k, prop in enumerate(task.props):
-        ext = urdf_extent(str(resolve_model(prop.model)))
+        try:
+            ext = urdf_extent(str(resolve_model(prop.model)))
+        except UrdfError as err:
+            raise BadInput(task.path, Problem(f"props[{k}].model", "a readable URDF", str(err))) from None
         z = task.table.height - ext.lo[2] + 0.0005
         orn = p.getQuaternionFromEuler([0, 0, np.radians(prop.yaw)])
         uid = _load(client, f"props[{k}].model", prop.model, task, basePosition=[*prop.position, z],

@@ -66,7 +66,8 @@ def load_task(name_or_path: str | Path) -> Task:
     problems: list[Problem] = []
     task = _check(path, sections, problems)
     if problems:
-        raise BadInput(path, problems)
+        unique = list(dict.fromkeys(problems))  # a templated action repeats its faults
+        raise BadInput(path, unique)
     return task
 
 
@@ -97,7 +98,7 @@ def _problem(error: dict[str, Any]) -> Problem:
     kind, msg = error["type"], error["msg"]
     if kind == "missing":
         return Problem(loc, "this field (it is required)")
-    if kind == "extra_forbidden":
+    if kind in ("extra_forbidden", "unexpected_keyword_argument"):
         return Problem(loc, "no such field here (misspelt?)", repr(error.get("input")))
     expected = msg[0].lower() + msg[1:] if msg else kind
     expected = expected.replace("input should be ", "")

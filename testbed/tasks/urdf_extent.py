@@ -30,6 +30,9 @@ class Extent:
         return corners @ rot.T + np.array([x, y])
 
 
+JOINT_TYPES = ("fixed", "revolute", "continuous", "prismatic", "floating", "planar", "spherical")
+
+
 class UrdfError(ValueError):
     """The URDF cannot be read: not XML, no <robot>, or a mesh it names is missing."""
 
@@ -101,7 +104,15 @@ def urdf_extent(path: str, base_link_only: bool = False) -> Extent:
     children: dict[str, list[tuple[str, np.ndarray]]] = {}
     child_names = set()
     for j in root.findall("joint"):
+        if j.get("type") not in JOINT_TYPES:
+            raise UrdfError(f"joint {j.get('name')!r} has type {j.get('type')!r}, expected one of "
+                            f"{', '.join(JOINT_TYPES)}")
+        if j.find("parent") is None or j.find("child") is None:
+            raise UrdfError(f"joint {j.get('name')!r} needs a <parent> and a <child>")
         parent, child = j.find("parent").get("link"), j.find("child").get("link")
+        for end in (parent, child):
+            if end not in links:
+                raise UrdfError(f"joint {j.get('name')!r} names link {end!r}, which is not defined")
         children.setdefault(parent, []).append((child, _origin(j.find("origin"))))
         child_names.add(child)
     roots = [name for name in links if name not in child_names]

@@ -1,0 +1,41 @@
+"""Shared fixtures: worlds that are always closed, and task files to corrupt."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from testbed.paths import PROJECT_ROOT
+
+TASKS = PROJECT_ROOT / "tasks"
+
+
+@pytest.fixture
+def build_world():
+    """Build worlds in a test; every one is closed afterwards."""
+    from testbed.sim.world import World
+
+    made = []
+
+    def build(task, seed: int = 0, **kwargs):
+        world = World.build(task, seed=seed, **kwargs)
+        made.append(world)
+        return world
+
+    yield build
+    for world in made:
+        world.close()
+
+
+@pytest.fixture
+def task_copy(tmp_path: Path):
+    """Copy a shipped task folder to a temp dir, so a test can break it."""
+
+    def copy(name: str) -> Path:
+        dest = tmp_path / name
+        shutil.copytree(TASKS / name, dest)
+        return dest / "task.yaml"
+
+    return copy
