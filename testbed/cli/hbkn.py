@@ -1,0 +1,224 @@
+"""`testbed hbkn`: the HBKN intention-reading model without a scene.
+
+Sub-verbs (each prints a human summary, or exactly one JSON object with --json):
+
+    testbed hbkn replay --sequence "Tch,Gr,Th,HI(Th)"
+        replay human actions on a fresh HBKN (Fig. 3(a)); print utilities, TPs, CBKL, status
+    testbed hbkn recognize --templates T.npz --queries Q.npz
+        DTW arm-behaviour recognition of each query against the templates
+
+A sub-verb is one `_add_<name>(subparsers)` function registering its parser and handler;
+add the function to `SUBVERBS` to add a sub-verb.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import zipfile
+from pathlib import Path
+from typing import Callable
+
+import numpy as np
+
+from testbed.errors import EXIT_OK, BadInput, Problem
+from testbed.hbkn.constants import BEHAVIOURS
+from testbed.hbkn.dtw import BACKENDS, DTWRecognizer, Template
+from testbed.hbkn.reading import LearningSession, parse_sequence
+
+
+def register(subparsers) -> None:
+    parser = subparsers.add_parser("hbkn", help="HBKN intention reading: replay actions, recognise behaviours")
+    sub = parser.add_subparsers(dest="hbkn_verb", metavar="SUBVERB")
+    sub.required = True
+    for add in SUBVERBS:
+        add(sub)
+
+
+def _emit(args: argparse.Namespace, document: dict, lines: list[str]) -> None:
+    if args.json:
+        print(json.dumps(document))
+    else:
+        print("\n".join(lines))
+
+
+# --------------------------------------------------------------------------------------------
+# replay
+# --------------------------------------------------------------------------------------------
+def _add_replay(sub) -> None:
+    p = sub.add_parser("replay", help="replay human actions on a fresh HBKN (no scene)")
+    p.add_argument(
+        "--sequence",
+        required=True,
+        help='comma-separated human actions: behaviours (Pu), Pos(B), Neg(B), HI(B); e.g. "Tch,Gr,Th,HI(Th)"',
+    )
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(func=_replay)
+
+
+def _replay(args: argparse.Namespace) -> int:
+    actions = parse_sequence(args.sequence, source="--sequence")
+    session = LearningSession()
+    for i, action in enumerate(actions):
+        if session.done:
+            raise BadInput(
+                "--sequence",
+                Problem(f"[{i}]", f"no action after HI({session.intent}) at [{i - 1}], which ended the reading", str(action)),
+            )
+        session.perceive(action)
+    net = session.hbkn
+    status = session.status
+    document = {
+        "behaviours": list(BEHAVIOURS),
+        "utility": [float(u) for u in net.utility],
+        "transition_probability": net.edges(),
+        "cbkl": list(session.cbkl),
+        "status": status.kind.value,
+        "intent": status.intent,
+        "intent_confirmed": status.confirmed,
+        "trial_behaviours": list(status.trials),
+        "steps": [step.to_dict() for step in session.steps],
+    }
+    lines = [f"replayed {len(actions)} action(s): {', '.join(str(a) for a in actions)}"]
+    for step in session.steps:
+        lines.append(f"  {str(step.action):10s} -> {step.status}   CBKL [{', '.join(step.cbkl)}]")
+    lines.append("utility    " + "  ".join(f"{b}={u:.2f}" for b, u in zip(BEHAVIOURS, net.utility)))
+    lines.append("transitions " + "; ".join(f"{a}->{b} {p:.2f}" for a, row in net.edges().items() for b, p in row.items()))
+    lines.append(f"CBKL       [{', '.join(session.cbkl)}]")
+    lines.append(f"status     {status}")
+    _emit(args, document, lines)
+    return EXIT_OK
+
+
+# --------------------------------------------------------------------------------------------
+# recognize
+# --------------------------------------------------------------------------------------------
+def _add_recognize(sub) -> None:
+    p = sub.add_parser("recognize", help="recognise arm behaviours by DTW against templates")
+    p.add_argument("--templates", required=True, type=Path, help="npz with X (trajectories) and y (labels)")
+    p.add_argument("--queries", required=True, type=Path, help="npz with X (trajectories) and, for accuracy, y")
+    p.add_argument("--backend", choices=BACKENDS, default="auto", help="DTW implementation (default: auto)")
+    p.add_argument("--no-normalise", action="store_true", help="compare raw trajectories (no start/scale normalisation)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(func=_recognize)
+
+
+def load_trajectories(path: Path, need_labels: bool) -> tuple[list[np.ndarray], list[str] | None, list[str]]:
+    """X and y from an npz; `BadInput` naming the file and key for anything wrong.
+
+    X is either a numeric array n x length x dims, or a 1-D object array of (length x dims)
+    arrays when the trajectories differ in length. numpy can store such a ragged object array
+    only by pickling it, and unpickling runs code from the file; so every key is read with
+    allow_pickle=False, and only X, only when it is an object array inside a real .npz
+    archive, is re-read with allow_pickle=True (the notes say so; use files you trust).
+    """
+    notes: list[str] = []
+    data = _read_npz(path)
+    problems: list[Problem] = []
+    if "X" not in data:
+        problems.append(Problem("X", "an array of trajectories (missing)", f"keys {sorted(data)}"))
+    if need_labels and "y" not in data:
+        problems.append(Problem("y", "an array of labels, one per trajectory (missing)", f"keys {sorted(data)}"))
+    if problems:
+        raise BadInput(path, problems)
+    X = data["X"]
+    if X is None:
+        X = _read_key(path, "X", allow_pickle=True)
+        notes.append(f"{path}: X is an object array (trajectories of differing lengths); read with allow_pickle=True")
+    xs = _split_trajectories(path, X)
+    labels = None
+    if "y" in data:
+        y = data["y"]
+        if y is None:
+            raise BadInput(path, Problem("y", "an array of strings or integers (not pickled objects)"))
+        if y.ndim != 1 or len(y) != len(xs):
+            raise BadInput(path, Problem("y", f"a 1-D array of {len(xs)} labels (one per trajectory in X)", f"shape {y.shape}"))
+        labels = [str(v) for v in y.tolist()]
+    return xs, labels, notes
+
+
+def _read_npz(path: Path) -> dict[str, np.ndarray | None]:
+    """Every array of the archive read without pickle; None for a key holding an object array."""
+    if not path.is_file():
+        raise BadInput(path, Problem("", "an existing .npz file", "no such file"))
+    if not zipfile.is_zipfile(path):
+        raise BadInput(path, Problem("", "an .npz archive written by numpy.savez", "not a zip archive"))
+    try:
+        with np.load(path, allow_pickle=False) as npz:
+            keys = list(npz.files)
+    except (OSError, ValueError, zipfile.BadZipFile, EOFError) as err:
+        raise BadInput(path, Problem("", "an .npz archive written by numpy.savez", str(err) or type(err).__name__)) from None
+    return {key: _read_key(path, key, allow_pickle=False) for key in keys}
+
+
+def _read_key(path: Path, key: str, allow_pickle: bool) -> np.ndarray | None:
+    try:
+        with np.load(path, allow_pickle=allow_pickle) as npz:
+            return npz[key]
+    except ValueError as err:
+        if not allow_pickle and "allow_pickle" in str(err):
+            return None  # an object array; the caller decides whether it may be unpickled
+        raise BadInput(path, Problem(key, "an array numpy can read", str(err))) from None
+    except Exception as err:  # a damaged member, or a pickle that does not load
+        raise BadInput(path, Problem(key, "an array numpy can read", f"{type(err).__name__}: {err}")) from None
+
+
+def _split_trajectories(path: Path, X: np.ndarray) -> list[np.ndarray]:
+    if X.dtype == object:
+        if X.ndim != 1 or len(X) == 0:
+            raise BadInput(path, Problem("X", "a 1-D object array of trajectories (length x dims each)", f"shape {X.shape}"))
+        out = []
+        for i, item in enumerate(X):
+            arr = np.asarray(item)
+            if arr.ndim == 1:
+                arr = arr[:, None]
+            if arr.ndim != 2 or arr.shape[0] < 1 or not np.issubdtype(arr.dtype, np.number):
+                raise BadInput(path, Problem(f"X[{i}]", "a numeric array length x dims", f"{arr.dtype} array of shape {arr.shape}"))
+            out.append(arr.astype(np.float64))
+    else:
+        if not np.issubdtype(X.dtype, np.number) or X.ndim != 3 or min(X.shape) < 1:
+            raise BadInput(
+                path,
+                Problem("X", "a numeric array n x length x dims (or an object array of trajectories)", f"{X.dtype} array of shape {X.shape}"),
+            )
+        out = [np.asarray(x, dtype=np.float64) for x in X]
+    for i, arr in enumerate(out):
+        if np.isinf(arr).any() or np.isnan(arr).any(axis=1).all():
+            raise BadInput(path, Problem(f"X[{i}]", "finite numbers, with NaN only for dropped-out samples", "inf or all NaN"))
+    return out
+
+
+def _recognize(args: argparse.Namespace) -> int:
+    t_x, t_y, notes = load_trajectories(args.templates, need_labels=True)
+    q_x, q_y, q_notes = load_trajectories(args.queries, need_labels=False)
+    notes += q_notes
+    dims = {x.shape[1] for x in t_x} | {x.shape[1] for x in q_x}
+    if len(dims) != 1:
+        raise BadInput(args.queries, Problem("X", f"trajectories with the templates' dims ({t_x[0].shape[1]})", f"dims {sorted(dims)}"))
+    recognizer = DTWRecognizer([Template(l, x) for x, l in zip(t_x, t_y)], backend=args.backend, normalise=not args.no_normalise)
+    results = [recognizer.recognise(x, source=f"{args.queries} X[{i}]") for i, x in enumerate(q_x)]
+    predicted = [r.label for r in results]
+    accuracy = None
+    if q_y is not None:
+        accuracy = float(np.mean([p == t for p, t in zip(predicted, q_y)]))
+    document = {
+        "predicted": predicted,
+        "distance": [r.distance for r in results],
+        "accuracy": accuracy,
+        "labels": q_y,
+        "backend": recognizer.backend,
+        "templates": len(t_x),
+        "notes": notes,
+    }
+    lines = [f"{len(q_x)} queries against {len(t_x)} templates (DTW backend {recognizer.backend})"]
+    lines += [f"  note: {n}" for n in notes]
+    for i, r in enumerate(results):
+        truth = f"  (true {q_y[i]})" if q_y is not None else ""
+        lines.append(f"  [{i}] {r.label}  FDTW {r.distance:.4f}{truth}")
+    if accuracy is not None:
+        lines.append(f"accuracy {accuracy:.3f}")
+    _emit(args, document, lines)
+    return EXIT_OK
+
+
+SUBVERBS: list[Callable] = [_add_replay, _add_recognize]

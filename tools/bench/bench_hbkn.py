@@ -1,0 +1,130 @@
+"""Benchmark of the HBKN model: DTW recognition and one HBKN update + search.
+
+    .venv/bin/python tools/bench/bench_hbkn.py [--queries 40] [--repeats 5] [--seed 0]
+
+Prints one JSON object:
+- dtw: recognition time per query (normalisation + DTW against eight templates, one per
+  behaviour, length 100, 3-D; queries 80-120 long) with our numpy DTW and with dtaidistance's
+  C `distance_fast`, measured in the same run on the same data; their ratio; the largest
+  disagreement of the distances; and both accuracies;
+- hbkn: time of one Fig. 3(a) step (Algorithm 1 + Algorithm 2 + Algorithms 3/4) and of one
+  Algorithm 5 call on two learned HBKNs;
+- machine: where it ran (timings only compare within one run / one machine).
+Times are the best of `repeats` rounds (least disturbed by other load), in microseconds.
+Not a test: nothing here asserts.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
+
+from testbed.hbkn import synthetic  # noqa: E402
+from testbed.hbkn.constants import BEHAVIOURS  # noqa: E402
+from testbed.hbkn.dtw import DTWRecognizer, Template, dtaidistance_available  # noqa: E402
+from testbed.hbkn.reading import LearningSession, infer_intent_from_hbkn, parse_action, parse_sequence  # noqa: E402
+
+
+def best_of(repeats: int, fn) -> float:
+    best = float("inf")
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def bench_dtw(n_queries: int, repeats: int, seed: int) -> dict:
+    rng = np.random.default_rng(seed)
+    xs, ys = synthetic.dataset(rng, per_label=1, length=100)
+    templates = [Template(y, x) for x, y in zip(xs, ys)]
+    queries, truth = synthetic.dataset(np.random.default_rng(seed + 1), per_label=max(1, n_queries // len(BEHAVIOURS)))
+    out: dict = {
+        "templates": len(templates),
+        "template_length": 100,
+        "dims": 3,
+        "queries": len(queries),
+        "query_lengths": [int(min(len(q) for q in queries)), int(max(len(q) for q in queries))],
+    }
+    backends = ["numpy"] + (["dtaidistance"] if dtaidistance_available() else [])
+    distances = {}
+    for backend in backends:
+        rec = DTWRecognizer(templates, backend=backend)
+        seconds = best_of(repeats, lambda: [rec.recognise(q) for q in queries])
+        distances[backend] = np.array([rec.distances(q) for q in queries])
+        predicted = [rec.labels[int(np.argmin(d))] for d in distances[backend]]
+        out[f"{backend}_us_per_query"] = round(seconds / len(queries) * 1e6, 1)
+        out[f"{backend}_accuracy"] = float(np.mean([p == t for p, t in zip(predicted, truth)]))
+    if "dtaidistance" in distances:
+        out["numpy_over_dtaidistance"] = round(out["numpy_us_per_query"] / out["dtaidistance_us_per_query"], 2)
+        out["max_abs_difference"] = float(np.abs(distances["numpy"] - distances["dtaidistance"]).max())
+    else:
+        out["dtaidistance_us_per_query"] = None
+        out["note"] = "dtaidistance C extension not available"
+    return out
+
+
+def bench_hbkn(repeats: int) -> dict:
+    # one step on a network that has learned something already (experiment 1's ball)
+    warm = LearningSession()
+    warm.perceive_all(["Po", "Pos(Tch)", "Neg(Pu)", "Neg(Gr)", "WB"])
+    action = parse_action("Th")
+    rounds = 2000
+
+    def steps():
+        for _ in range(rounds):
+            s = LearningSession(warm.hbkn.copy())
+            s.cbkl, s.status = warm.cbkl, warm.status
+            s.perceive(action)
+
+    def sessions_only():
+        for _ in range(rounds):
+            s = LearningSession(warm.hbkn.copy())
+            s.cbkl, s.status = warm.cbkl, warm.status
+
+    step_s = best_of(repeats, steps) - best_of(repeats, sessions_only)
+    ball = LearningSession()
+    ball.perceive_all(parse_sequence("Po,Pos(Tch),Neg(Pu),Neg(Gr),WB,Th,HI(Th)"))
+    car = LearningSession()
+    car.perceive_all(parse_sequence("WO,Pos(Pu),Neg(Gr),HI(Pu)"))
+    hbkns = {"ball": ball.hbkn, "car": car.hbkn}
+    th = parse_action("Th")
+    alg5_s = best_of(repeats, lambda: [infer_intent_from_hbkn(hbkns, th) for _ in range(rounds)])
+    return {
+        "update_and_search_us": round(step_s / rounds * 1e6, 1),
+        "update_and_search_covers": "Algorithm 1 + Algorithm 2 (eq. 2 solve) + Algorithm 3 with Algorithm 4",
+        "infer_intent_two_objects_us": round(alg5_s / rounds * 1e6, 1),
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--queries", type=int, default=40)
+    parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args()
+    result = {
+        "dtw": bench_dtw(args.queries, args.repeats, args.seed),
+        "hbkn": bench_hbkn(args.repeats),
+        "machine": {
+            "platform": platform.platform(),
+            "processor": platform.processor() or platform.machine(),
+            "cpus": os.cpu_count(),
+            "python": platform.python_version(),
+            "numpy": np.__version__,
+        },
+    }
+    print(json.dumps(result))
+
+
+if __name__ == "__main__":
+    main()
