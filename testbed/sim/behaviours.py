@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING, Iterator
 import numpy as np
 
 from testbed.sim.bodies import Body
-from testbed.sim.hand import YAW_FORWARD, Hand
+from testbed.sim.hand import YAW_FORWARD
 from testbed.sim.motion import Do, Motion, Parallel, Phase, Until, Wait
 from testbed.sim.trajectory import min_jerk
 

@@ -23,7 +23,7 @@ from testbed.sim.bodies import Body
 from testbed.sim.hand import YAW_FORWARD, Hand, palm_down
 from testbed.sim.gestures import gesture_vector
 from testbed.sim.motion import Do, Motion, Phase, Script, Until, Wait
-from testbed.sim.poses import from_euler, rotation, upright, yaw_of
+from testbed.sim.poses import from_euler, upright, yaw_of
 from testbed.sim.snapshot import Pose
 from testbed.sim.trajectory import wrap_near
 from testbed.tasks.spec import Action

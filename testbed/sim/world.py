@@ -19,15 +19,18 @@ import numpy as np
 import pybullet as p
 
 from testbed.errors import BadInput, Problem
+from testbed.sim.bear import BearRobot
 from testbed.sim.bodies import Body
 from testbed.sim.camera import OverheadCamera
 from testbed.sim.containers import Container, ContainerPhysics
 from testbed.sim.hand import Hand, palm_down
 from testbed.sim.human import SimulatedHuman
-from testbed.sim.snapshot import BodyState, CameraFrame, Pose, Snapshot, TaskState
+from testbed.sim.robot import RobotArm
+from testbed.sim.snapshot import BodyState, CameraFrame, Snapshot, TaskState
 from testbed.sim.task_state import read_task_state
 from testbed.tasks.loader import load_task, resolve_model
-from testbed.tasks.spec import NAMED_COLOURS, CameraSpec, Task
+from testbed.tasks.urdf_extent import UrdfError, urdf_extent
+from testbed.tasks.spec import NAMED_COLOURS, Task
 
 PHYSICS_HZ = 240
 DT = 1.0 / PHYSICS_HZ
@@ -90,20 +93,16 @@ class World:
                                     if task.human.working_hand in hands else next(iter(hands)),
                                     np.random.default_rng(streams[0]))
         self.containers = _container_physics(task, self.props)
-        from testbed.sim.bear import BearRobot
-        from testbed.sim.robot import RobotArm
-
         self.robot = RobotArm(self, bodies["robot"], np.random.default_rng(streams[1])) if "robot" in bodies else None
         self.bear = BearRobot(self, bodies["bear"], np.random.default_rng(streams[2])) if "bear" in bodies else None
 
     # ------------------------------------------------------------------ building
 
     @classmethod
-    def build(cls, task: Task | str | Path, seed: int = 0, camera: CameraSpec | None = None) -> "World":
+    def build(cls, task: Task | str | Path, seed: int = 0) -> "World":
+        """Validate (if given a name or path), load every body, let the props settle."""
         if not isinstance(task, Task):
             task = load_task(task)
-        if camera is not None:
-            task = _with_camera(task, camera)
         client = p.connect(p.DIRECT)
         try:
             p.setPhysicsEngineParameter(fixedTimeStep=DT, numSolverIterations=40, deterministicOverlappingPairs=1,
@@ -285,12 +284,6 @@ def _describe(command) -> str:
     return f"bear: {command.behaviour} {command.target or ''}".strip()
 
 
-def _with_camera(task: Task, camera: CameraSpec) -> Task:
-    from dataclasses import replace
-
-    return replace(task, camera=camera)
-
-
 def _rgba(colour) -> tuple[float, float, float, float] | None:
     if colour is None:
         return None
@@ -308,8 +301,6 @@ def _load(client: int, field: str, model: str, task: Task, **kwargs) -> int:
 
 def _load_bodies(task: Task, client: int) -> dict[str, Body]:
     """Every body of the scene, by name. Raises BadInput (the caller disconnects)."""
-    from testbed.tasks.urdf_extent import UrdfError, urdf_extent
-
     bodies: dict[str, Body] = {}
     flags = p.URDF_USE_INERTIA_FROM_FILE
     uid = _load(client, "floor", "floor.urdf", task, useFixedBase=True, flags=flags)
@@ -358,8 +349,6 @@ def _area_marker(task: Task, client: int) -> Body:
 
 
 def _container_physics(task: Task, props: dict[str, Body]) -> ContainerPhysics:
-    from testbed.tasks.urdf_extent import urdf_extent
-
     containers, pourers, sources, spoons = {}, {}, {}, {}
     for spec in task.props:
         body = props[spec.name]
