@@ -5,7 +5,7 @@ VENV ?= .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: run test install
+.PHONY: run test install chromium
 
 install: $(STAMP)
 
@@ -17,5 +17,10 @@ $(STAMP): pyproject.toml
 run: install
 	$(VENV)/bin/testbed run $(ARGS)
 
-test: install
+test: install chromium
 	$(PY) -m pytest -q $(ARGS)
+
+# Debian's chromium for the browser tests (root, or sudo where there is one)
+chromium:
+	@command -v chromium >/dev/null || { SUDO=$$(command -v sudo || true); \
+	  $$SUDO apt-get update -q && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -q chromium; }

@@ -55,9 +55,10 @@ def test_unreachable_target_is_exit_2(task_copy, tmp_path):
     assert "within the human's reach" in result.stderr
 
 
-def test_run_main_job_headless_for_a_few_steps(tmp_path):
-    result = _testbed("run", "--steps", "600", "--out", str(tmp_path), "--json")
+def test_run_serves_the_main_job_and_exits_after_steps():
+    result = _testbed("run", "--port", "0", "--steps", "480", "--json")
     assert result.returncode == 0, result.stderr
     doc = json.loads(result.stdout)
-    assert doc["task"] == "tabletop" and doc["steps"] == 600
-    assert doc["frames"] >= 20 and len(list(tmp_path.glob("frame_*.png"))) == doc["frames"]
+    assert doc["task"] == "tabletop" and doc["steps"] >= 480
+    assert doc["url"].startswith("http://127.0.0.1:")
+    assert "serving tabletop at http://127.0.0.1:" in result.stderr

@@ -19,7 +19,9 @@ class Body:
     client: int
     links: dict[str, int] = field(default_factory=dict)  # link name -> link index (-1 the base)
     joints: dict[str, int] = field(default_factory=dict)  # movable joint name -> joint index
+    colour_overrides: dict[str, tuple] = field(default_factory=dict)  # link -> rgba set at run time
     _solid: list[int] | None = field(default=None, repr=False)
+    _base_inertial: tuple | None = field(default=None, repr=False)
 
     @classmethod
     def wrap(cls, name: str, uid: int, client: int) -> "Body":
@@ -53,16 +55,29 @@ class Body:
         state = p.getLinkState(self.uid, index, computeLinkVelocity=True, physicsClientId=self.client)
         return np.array(state[6])
 
+    def frame(self) -> Pose:
+        """The base link's URDF frame. PyBullet's base pose is the centre of mass; the link
+        frame is that times the inverse of the base's inertial frame."""
+        if self._base_inertial is None:
+            info = p.getDynamicsInfo(self.uid, -1, physicsClientId=self.client)
+            pos, orn = p.invertTransform(info[3], info[4])
+            self._base_inertial = (pos, orn)
+        com = self.pose()
+        pos, orn = p.multiplyTransforms(com.position, com.orientation, *self._base_inertial)
+        return Pose(tuple(pos), tuple(orn))
+
     def all_link_poses(self) -> dict[str, Pose]:
+        """World pose of every link's URDF frame, the base's included, by link name."""
         indices = [i for i in self.links.values() if i >= 0]
-        out = {}
+        by_index = {}
         if indices:
             states = p.getLinkStates(self.uid, indices, computeForwardKinematics=True,
                                      physicsClientId=self.client)
             by_index = dict(zip(indices, states))
+        out = {}
         for name, index in self.links.items():
             if index == -1:
-                out[name] = self.pose()
+                out[name] = self.frame()
             else:
                 out[name] = Pose(tuple(by_index[index][4]), tuple(by_index[index][5]))
         return out
@@ -108,7 +123,9 @@ class Body:
                                     physicsClientId=self.client)
 
     def set_link_colour(self, link: str, rgba) -> None:
+        """Recolour a link (the cup's content); viewers see it through `colour_overrides`."""
         p.changeVisualShape(self.uid, self.link_index(link), rgbaColor=list(rgba), physicsClientId=self.client)
+        self.colour_overrides[link] = tuple(float(v) for v in rgba)
 
     def set_collision_with(self, other: "Body", enable: bool) -> None:
         """Enable or disable contacts between every link of this body and every link of `other`."""

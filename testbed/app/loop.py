@@ -1,0 +1,232 @@
+"""The app's loop: one tick = act, step, sense, infer, publish (DESIGN.md).
+
+It owns the world, plays a scenario's human steps (or waits for a person to pick them),
+drains the viewer's command queue, advances physics in real time at the chosen speed, renders
+the overhead camera at its own rate and hands the viewer a fresh `ViewState`. Models that
+read the camera (gestures, intention, the bear) plug in as `Observer`s; they see frames and
+events, never the simulator's ground truth.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Protocol
+
+from testbed.errors import BadInput
+from testbed.sim.description import describe
+from testbed.sim.snapshot import CameraFrame
+from testbed.sim.world import PHYSICS_HZ, HumanAction, RobotAssist, World
+from testbed.tasks.loader import available_tasks, load_task
+from testbed.tasks.scenario import Scenario
+from testbed.viewer.state import (
+    ApproveAssist, ChooseTask, Command, DoHumanAction, Pause, Play, RejectAssist, Reset, SetSpeed, Step,
+    StatusView, SuggestionView, ViewState,
+)
+
+LOOP_HZ = 30.0
+STEP_SECONDS = 0.1  # what one press of "Step" advances while paused
+REPLAY_PAUSE = 4.0  # seconds of rest before a finished script plays again
+
+
+class Observer(Protocol):
+    """A model fed by the loop: frames from the camera, the world's events; it may return a
+    suggestion, a proposed robot assist, and data for its own viewer panel (`extras`)."""
+
+    def observe(self, frame: CameraFrame) -> None: ...
+
+    def suggestion(self) -> SuggestionView | None: ...
+
+    def proposed_assist(self) -> RobotAssist | None: ...
+
+    def extras(self) -> dict: ...
+
+    def reset(self, world: World) -> None: ...
+
+
+@dataclass
+class LoopStats:
+    """Ticks counted, and the frame rate from a moving average of the tick period."""
+
+    ticks: int = 0
+    period: float = 0.0
+    _last: float = field(default_factory=time.perf_counter)
+
+    def tick(self) -> None:
+        now = time.perf_counter()
+        dt, self._last = now - self._last, now
+        self.ticks += 1
+        self.period = dt if self.period == 0 else 0.9 * self.period + 0.1 * dt
+
+    @property
+    def fps(self) -> float:
+        return 1.0 / self.period if self.period > 0 else 0.0
+
+
+class App:
+    def __init__(self, task: str, seed: int = 0, viewer=None, scenario: Scenario | None = None,
+                 replay: bool = False, observers: list[Observer] | None = None):
+        self.task_name, self.seed = task, seed
+        self.viewer = viewer
+        self.scenario = scenario
+        self.replay = replay
+        self.observers = list(observers or [])
+        self.playing = True
+        self.speed = 1.0
+        self.stats = LoopStats()
+        self.frame: CameraFrame | None = None
+        self.frame_seq = 0
+        self.assist: RobotAssist | None = None
+        self.world: World | None = None
+        self._remainder = 0.0
+        self._step_once = False
+        self._script_done_at: float | None = None
+        self._load(task)
+
+    # ------------------------------------------------------------------ world lifecycle
+
+    def _load(self, task: str) -> None:
+        if self.world is not None:
+            self.world.close()
+        spec = self.scenario.task if self.scenario is not None and self.scenario.task.name == task else load_task(task)
+        self.world = World.build(spec, seed=self.seed)
+        self.task_name = spec.name
+        self._cursor = 0
+        self._script_done_at = None
+        self._seen_events = 0
+        self.assist = None
+        self.frame = self.world.render()
+        self.frame_seq += 1
+        for observer in self.observers:
+            observer.reset(self.world)
+        if self.viewer is not None:
+            self.viewer.show_scene(describe(self.world), list(self.world.task.actions), available_tasks())
+
+    def close(self) -> None:
+        if self.world is not None:
+            self.world.close()
+            self.world = None
+
+    # ------------------------------------------------------------------ the loop
+
+    def run(self, max_steps: int | None = None, realtime: bool = True) -> None:
+        """Tick until interrupted, or until the world has stepped `max_steps` times."""
+        period = 1.0 / LOOP_HZ
+        while max_steps is None or self.world.step_count < max_steps:
+            started = time.perf_counter()
+            self.tick(period)
+            if realtime:
+                time.sleep(max(0.0, period - (time.perf_counter() - started)))
+
+    def tick(self, wall_seconds: float = 1.0 / LOOP_HZ) -> None:
+        self._apply_commands()
+        if self.playing or self._step_once:
+            self._advance(STEP_SECONDS if self._step_once else wall_seconds * self.speed)
+            self._step_once = False
+        self._publish()
+        self.stats.tick()
+
+    def _advance(self, sim_seconds: float) -> None:
+        world = self.world
+        exact = sim_seconds * PHYSICS_HZ + self._remainder
+        steps = int(exact)
+        self._remainder = exact - steps
+        for _ in range(steps):
+            self._feed_script()
+            world.step()
+            if world.camera.due(world.time):
+                self.frame = world.render()
+                self.frame_seq += 1
+                for observer in self.observers:
+                    observer.observe(self.frame)
+        self._report_refusals()
+        for observer in self.observers:
+            proposal = observer.proposed_assist()
+            if proposal is not None:
+                self.assist = proposal
+
+    def _feed_script(self) -> None:
+        """Submit the scenario's next human step once the human is free."""
+        world = self.world
+        if self.scenario is None or not world.idle:
+            return
+        steps = [s.human for s in self.scenario.steps if s.human]
+        if self._cursor < len(steps):
+            world.submit(HumanAction(steps[self._cursor]))
+            self._cursor += 1
+        elif self.replay:
+            if self._script_done_at is None:
+                self._script_done_at = world.time
+            elif world.time - self._script_done_at > REPLAY_PAUSE:
+                self._load(self.task_name)
+
+    def _report_refusals(self) -> None:
+        events = self.world.events
+        for event in events[self._seen_events:]:
+            if event.kind == "refused" and self.viewer is not None:
+                self.viewer.notify(None, "Refused", event.message)
+        self._seen_events = len(events)
+
+    # ------------------------------------------------------------------ commands
+
+    def _apply_commands(self) -> None:
+        if self.viewer is None:
+            return
+        for command in self.viewer.drain():
+            try:
+                self.apply(command)
+            except BadInput as err:
+                self.viewer.notify(command.client_id, "Refused", err.message)
+
+    def apply(self, command: Command) -> None:
+        """Carry out one command from a browser (BadInput if it cannot be done)."""
+        if isinstance(command, Play):
+            self.playing = True
+        elif isinstance(command, Pause):
+            self.playing = False
+        elif isinstance(command, Step):
+            self._step_once = True
+        elif isinstance(command, Reset):
+            self._load(self.task_name)
+        elif isinstance(command, ChooseTask):
+            if command.task not in available_tasks():
+                raise BadInput("task", f"one of {', '.join(available_tasks())}, got {command.task!r}")
+            if self.scenario is not None and self.scenario.task.name != command.task:
+                self.scenario = None  # a person drives the new task
+            self._load(command.task)
+        elif isinstance(command, SetSpeed):
+            self.speed = float(command.speed)
+        elif isinstance(command, DoHumanAction):
+            self.world.submit(HumanAction(command.action))
+        elif isinstance(command, ApproveAssist):
+            if self.assist is None:
+                raise BadInput("assist", "a robot assist to approve, but none is proposed")
+            self.world.submit(self.assist)
+            self.assist = None
+        elif isinstance(command, RejectAssist):
+            self.assist = None
+
+    # ------------------------------------------------------------------ publishing
+
+    def _publish(self) -> None:
+        if self.viewer is None or not self.viewer.wants_state():
+            return
+        world = self.world
+        human = world.human.action.name if world.human.action else "idle"
+        activity = f"human: {human}"
+        if world.robot is not None and world.robot.busy:
+            activity += " · robot: moving"
+        suggestion, extras = None, {}
+        for observer in self.observers:
+            suggestion = observer.suggestion() or suggestion
+            extras.update(observer.extras())
+        appearance = {(name, link): rgba for name, body in world.bodies.items()
+                      for link, rgba in body.colour_overrides.items()}
+        self.viewer.publish(ViewState(
+            snapshot=world.snapshot(),
+            status=StatusView(world.task.name, world.step_count, world.time, self.stats.fps,
+                              self.playing, self.speed, activity),
+            camera=self.frame.rgb if self.frame is not None else None, camera_seq=self.frame_seq,
+            suggestion=suggestion,
+            assist=f"{self.assist.prop} to {self.assist.to}" if self.assist else None,
+            appearance=appearance, extras=extras))

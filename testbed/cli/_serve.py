@@ -1,0 +1,40 @@
+"""What `testbed view` and `testbed run` share: the server options and the serving loop."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from testbed.cli._common import emit
+from testbed.viewer.server import DEFAULT_HOST
+
+
+def add_server_options(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--host", default=DEFAULT_HOST,
+                        help=f"address to serve on (default {DEFAULT_HOST}: this machine only; "
+                             "0.0.0.0 serves every machine that can reach this one)")
+    parser.add_argument("--port", type=int, default=8080, help="port (default 8080; 0 picks a free one)")
+    parser.add_argument("--read-only", action="store_true", help="hide the controls (for audiences)")
+    parser.add_argument("--steps", type=int, default=None, help="exit after this many physics steps")
+    parser.add_argument("--json", action="store_true", help="print one JSON summary when it exits")
+
+
+def serve(args: argparse.Namespace, app, viewer) -> int:
+    """Print where to look, tick until interrupted (or --steps), then say what happened."""
+    print(f"testbed: serving {app.task_name} at {viewer.url}", file=sys.stderr, flush=True)
+    if args.host not in ("127.0.0.1", "localhost", "::1"):
+        print(f"testbed: listening on {args.host}: any machine that can reach this one can watch"
+              + ("" if args.read_only else " and drive the scene"), file=sys.stderr, flush=True)
+    try:
+        app.run(max_steps=args.steps)
+    except KeyboardInterrupt:
+        pass
+    finally:
+        world = app.world
+        summary = {"task": app.task_name, "url": viewer.url, "steps": world.step_count,
+                   "time": round(world.time, 3), "ticks": app.stats.ticks, "clients": viewer.clients(),
+                   "stack": list(world.task_state().stack), "contents": world.task_state().contents}
+        app.close()
+        viewer.close()
+    emit(args, summary, [f"served {summary['steps']} steps ({summary['time']} s) of {summary['task']}"])
+    return 0

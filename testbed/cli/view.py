@@ -1,0 +1,29 @@
+"""`testbed view`: serve one task's scene to browsers; a person drives the human."""
+
+from __future__ import annotations
+
+import argparse
+
+from testbed.app.loop import App
+from testbed.cli._serve import add_server_options, serve
+from testbed.tasks.loader import load_task
+from testbed.viewer.server import Viewer
+
+
+def register(subparsers) -> None:
+    p = subparsers.add_parser("view", help="serve a task's live scene to browsers (viser)")
+    p.add_argument("--task", required=True, help="a task name or a path to a task file")
+    p.add_argument("--seed", type=int, default=0, help="seed of every random draw (default 0)")
+    add_server_options(p)
+    p.set_defaults(func=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    task = load_task(args.task)  # a bad task is exit 2 before any port is taken
+    viewer = Viewer(host=args.host, port=args.port, read_only=args.read_only)
+    try:
+        app = App(task.path, seed=args.seed, viewer=viewer)
+    except BaseException:
+        viewer.close()
+        raise
+    return serve(args, app, viewer)

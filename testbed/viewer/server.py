@@ -1,0 +1,213 @@
+"""The viser server: the mirrored scene, the panels, the controls, many browsers at once.
+
+One thread pushes at PUSH_HZ: the latest `ViewState`'s changed link poses (inside
+`server.atomic()`, then a flush) and each panel's update. Browser callbacks only validate and
+enqueue `Command`s; the app's loop drains the queue. A refused command is a notification in
+the browser that sent it. Binds 127.0.0.1 unless told otherwise.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import queue
+import socket
+import sys
+import threading
+import time
+
+import viser
+
+from testbed.errors import BadInput, Problem
+from testbed.sim.description import SceneDescription
+from testbed.viewer.panels import AssistPanel, CameraPanel, Panel, StatusPanel, SuggestionPanel
+from testbed.viewer.scene_mirror import SceneMirror
+from testbed.viewer.state import (
+    SPEED_RANGE, ApproveAssist, ChooseTask, Command, DoHumanAction, Pause, Play, RejectAssist, Reset,
+    SetSpeed, Step, ViewState,
+)
+
+PUSH_HZ = 30.0
+DEFAULT_HOST = "127.0.0.1"
+
+
+def check_port(host: str, port: int) -> None:
+    """BadInput unless (host, port) can be bound now (viser would silently take the next)."""
+    if port == 0:
+        return
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as probe:
+        probe.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        try:
+            probe.bind((host, port))
+        except OSError as err:
+            raise BadInput("--port", Problem("", f"a free port on {host}", f"{port} ({err.strerror})")) from None
+
+
+class Viewer:
+    def __init__(self, host: str = DEFAULT_HOST, port: int = 8080, read_only: bool = False,
+                 label: str = "testbed"):
+        check_port(host, port)
+        self.read_only = read_only
+        with contextlib.redirect_stdout(sys.stderr):  # stdout is for our own output (--json)
+            self.server = viser.ViserServer(host=host, port=port, label=label, verbose=False)
+        self.host = host
+        self.commands: queue.Queue[Command] = queue.Queue()
+        self.panels: list[Panel] = []
+        self.mirror: SceneMirror | None = None
+        self._state: ViewState | None = None
+        self._taken = True
+        self._lock = threading.Lock()
+        self._running = True
+        self._actions: tuple[str, ...] = ()
+        self._tasks: tuple[str, ...] = ()
+        self.push_count = 0
+        self.server.scene.set_up_direction("+z")
+        self.server.initial_camera.position = (0.0, -1.5, 2.3)
+        self.server.initial_camera.look_at = (0.0, 0.0, 0.75)
+        self.server.scene.add_grid("/floor_grid", width=4.0, height=4.0, position=(0.0, 0.0, 0.001),
+                                   cell_size=0.25, plane="xy")
+        for panel in (StatusPanel(), SuggestionPanel(), CameraPanel(), AssistPanel()):
+            self.add_panel(panel)
+        if not read_only:
+            self._build_controls()
+        self._thread = threading.Thread(target=self._push_loop, name="viewer-push", daemon=True)
+        self._thread.start()
+
+    # ------------------------------------------------------------------ the app's side
+
+    @property
+    def port(self) -> int:
+        return self.server.get_port()
+
+    @property
+    def url(self) -> str:
+        host = "127.0.0.1" if self.host in ("0.0.0.0", "") else self.host
+        return f"http://{host}:{self.port}"
+
+    def add_panel(self, panel: Panel) -> None:
+        with self.server.gui.add_folder(panel.title):
+            panel.build(self.server.gui)
+        self.panels.append(panel)
+
+    def show_scene(self, description: SceneDescription, actions, tasks) -> None:
+        """(Re)build the mirrored scene; the old one's nodes are removed first."""
+        with self._lock:
+            if self.mirror is not None:
+                self.mirror.remove()
+            self.mirror = SceneMirror(self.server, description)
+            self.mirror.build()
+            self._actions, self._tasks = tuple(actions), tuple(tasks)
+            self._state = None
+        if not self.read_only:
+            self._action_menu.options = self._actions
+            self._action_menu.value = self._actions[0]
+            self._task_menu.options = self._tasks
+            self._task_menu.value = description.task
+
+    def wants_state(self) -> bool:
+        """False while the last published state has not been pushed yet: a loop that ticks
+        faster than PUSH_HZ need not build states nobody will see."""
+        return self._taken
+
+    def publish(self, state: ViewState) -> None:
+        """Hand the viewer the latest state; the push thread sends what changed."""
+        self._state = state
+        self._taken = False
+
+    def notify(self, client_id: int | None, title: str, body: str) -> None:
+        clients = self.server.get_clients()
+        targets = [clients[client_id]] if client_id in clients else list(clients.values())
+        for client in targets:
+            client.add_notification(title, body, auto_close_seconds=6.0, color="yellow")
+
+    def clients(self) -> int:
+        return len(self.server.get_clients())
+
+    def close(self) -> None:
+        self._running = False
+        self._thread.join(timeout=2.0)
+        with contextlib.redirect_stdout(sys.stderr):
+            self.server.stop()
+            time.sleep(0.05)  # the server thread says goodbye on stdout
+
+    # ------------------------------------------------------------------ pushing
+
+    def _push_loop(self) -> None:
+        period = 1.0 / PUSH_HZ
+        next_time = time.perf_counter()
+        last = None
+        while self._running:
+            state = self._state
+            self._taken = True
+            if state is not None and state is not last:
+                last = state
+                with self._lock:
+                    if self.mirror is not None:
+                        self.mirror.update(state.snapshot, state.appearance)
+                    for panel in self.panels:
+                        panel.update(state)
+                self.push_count += 1
+            next_time += period
+            time.sleep(max(0.0, next_time - time.perf_counter()))
+            next_time = max(next_time, time.perf_counter() - period)
+
+    # ------------------------------------------------------------------ controls
+
+    def _build_controls(self) -> None:
+        gui = self.server.gui
+        with gui.add_folder("Controls"):
+            play, pause, step, reset = (gui.add_button(t) for t in ("Play", "Pause", "Step", "Reset"))
+            play.on_click(lambda e: self._put(Play(client_id=e.client_id)))
+            pause.on_click(lambda e: self._put(Pause(client_id=e.client_id)))
+            step.on_click(lambda e: self._put(Step(client_id=e.client_id)))
+            reset.on_click(lambda e: self._put(Reset(client_id=e.client_id)))
+            self._task_menu = gui.add_dropdown("Task", options=("tabletop",), initial_value="tabletop")
+            self._task_menu.on_update(lambda e: self._choose_task(e))
+            self._speed = gui.add_slider("Speed", min=SPEED_RANGE[0], max=SPEED_RANGE[1], step=0.1,
+                                         initial_value=1.0)
+            self._speed.on_update(lambda e: self.request_speed(self._speed.value, e.client_id))
+            self._action_menu = gui.add_dropdown("Next human action", options=("stop",), initial_value="stop")
+            do = gui.add_button("Do action")
+            do.on_click(lambda e: self.request_action(self._action_menu.value, e.client_id))
+            approve, reject = gui.add_button("Approve assist"), gui.add_button("Reject assist")
+            approve.on_click(lambda e: self._put(ApproveAssist(client_id=e.client_id)))
+            reject.on_click(lambda e: self._put(RejectAssist(client_id=e.client_id)))
+
+    def _choose_task(self, event) -> None:
+        task = self._task_menu.value
+        if self.mirror is not None and task == self.mirror.description.task:
+            return
+        if self._tasks and task not in self._tasks:
+            self.notify(event.client_id, "Unknown task", f"{task!r} is not one of {', '.join(self._tasks)}")
+            return
+        self._put(ChooseTask(task, client_id=event.client_id))
+
+    def request_speed(self, value, client_id: int | None = None) -> bool:
+        """Validate a speed from a browser; refuse it with a notification if out of range."""
+        try:
+            speed = float(value)
+        except (TypeError, ValueError):
+            speed = float("nan")
+        if not SPEED_RANGE[0] <= speed <= SPEED_RANGE[1]:
+            self.notify(client_id, "Speed refused", f"{value!r} is outside {SPEED_RANGE[0]}..{SPEED_RANGE[1]}")
+            return False
+        self._put(SetSpeed(speed, client_id=client_id))
+        return True
+
+    def request_action(self, action, client_id: int | None = None) -> bool:
+        """Validate a human action from a browser; refuse it with a notification if unknown."""
+        if not isinstance(action, str) or action not in self._actions:
+            self.notify(client_id, "Action refused", f"{action!r} is not an action of this task")
+            return False
+        self._put(DoHumanAction(action, client_id=client_id))
+        return True
+
+    def _put(self, command: Command) -> None:
+        self.commands.put(command)
+
+    def drain(self) -> list[Command]:
+        out = []
+        while True:
+            try:
+                out.append(self.commands.get_nowait())
+            except queue.Empty:
+                return out

@@ -1,0 +1,104 @@
+"""What the app hands the viewer each tick, and what the browser hands back: plain data.
+
+`ViewState` is immutable and replaced whole each tick, so the viewer's pushing thread can
+read the latest one without locks beyond the swap. Commands are what buttons put on the
+queue that the app's loop drains; nothing in a browser callback touches the world.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from testbed.sim.snapshot import Snapshot
+
+#: The speeds a client may ask for (multiples of real time).
+SPEED_RANGE = (0.1, 4.0)
+
+
+@dataclass(frozen=True)
+class SuggestionView:
+    """The suggestion panel's content: the next action, and whether it corrects a wrong step
+    (shown in the warning colour, as the command in yellow of the IRL paper's Fig. 10)."""
+
+    text: str
+    correction: bool = False
+    source: str = ""  # who suggests: the intention model, or a scenario's expectation
+
+
+@dataclass(frozen=True)
+class StatusView:
+    task: str
+    step: int
+    time: float
+    fps: float
+    playing: bool
+    speed: float
+    activity: str = ""  # what the human (robot, bear) is doing
+
+
+@dataclass(frozen=True)
+class ViewState:
+    snapshot: Snapshot
+    status: StatusView
+    camera: np.ndarray | None = None  # the latest overhead RGB frame
+    camera_seq: int = 0  # increases with each new frame
+    suggestion: SuggestionView | None = None
+    assist: str | None = None  # a robot assist waiting for approval
+    appearance: dict[tuple[str, str], tuple] = field(default_factory=dict)  # (body, link) -> rgba
+    extras: dict[str, Any] = field(default_factory=dict)  # data for panels that later layers add
+
+
+# --------------------------------------------------------------------------- commands
+
+
+@dataclass(frozen=True)
+class Command:
+    client_id: int | None = field(default=None, kw_only=True)  # the browser that sent it
+
+
+@dataclass(frozen=True)
+class Play(Command):
+    pass
+
+
+@dataclass(frozen=True)
+class Pause(Command):
+    pass
+
+
+@dataclass(frozen=True)
+class Step(Command):
+    pass
+
+
+@dataclass(frozen=True)
+class Reset(Command):
+    pass
+
+
+@dataclass(frozen=True)
+class ChooseTask(Command):
+    task: str
+
+
+@dataclass(frozen=True)
+class SetSpeed(Command):
+    speed: float
+
+
+@dataclass(frozen=True)
+class DoHumanAction(Command):
+    action: str
+
+
+@dataclass(frozen=True)
+class ApproveAssist(Command):
+    pass
+
+
+@dataclass(frozen=True)
+class RejectAssist(Command):
+    pass
