@@ -3,16 +3,14 @@
 It owns the world, plays a scenario's human steps (or waits for a person to pick them),
 drains the viewer's command queue, advances physics in real time at the chosen speed, renders
 the overhead camera at its own rate and hands the viewer a fresh `ViewState`. Models that
-read the camera (gestures, intention, the bear) plug in as `Observer`s; they see frames and
-events, never the simulator's ground truth.
+read the camera (gestures, intention, the bear) plug in as `Agent`s; they see frames and
+sensor readings, never the simulator's ground truth.
 """
 
 from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from typing import Protocol
-
 from testbed.errors import BadInput
 from testbed.sim.description import describe
 from testbed.sim.snapshot import CameraFrame
@@ -20,7 +18,7 @@ from testbed.sim.world import PHYSICS_HZ, HumanAction, RobotAssist, World
 from testbed.tasks.loader import available_tasks, load_task
 from testbed.tasks.scenario import Scenario
 from testbed.viewer.state import (
-    ApproveAssist, ChooseTask, Command, DoHumanAction, Pause, Play, RejectAssist, Reset, SetSpeed, Step,
+    AgentCommand, ApproveAssist, ChooseTask, Command, DoHumanAction, Pause, Play, RejectAssist, Reset, SetSpeed, Step,
     StatusView, SuggestionView, ViewState,
 )
 
@@ -29,19 +27,38 @@ STEP_SECONDS = 0.1  # what one press of "Step" advances while paused
 REPLAY_PAUSE = 4.0  # seconds of rest before a finished script plays again
 
 
-class Observer(Protocol):
-    """A model fed by the loop: frames from the camera, the world's events; it may return a
-    suggestion, a proposed robot assist, and data for its own viewer panel (`extras`)."""
+class Agent:
+    """A model in the loop (the gesture/intention pipeline, the bear): it perceives camera
+    frames, may read other sensors and act through the world's command queue in `tick`, and
+    tells the viewer what to show. Override what you need; the defaults do nothing.
 
-    def observe(self, frame: CameraFrame) -> None: ...
+    Agents see frames and sensor readings, never the simulator's ground truth (DESIGN.md).
+    """
 
-    def suggestion(self) -> SuggestionView | None: ...
+    name = "agent"
 
-    def proposed_assist(self) -> RobotAssist | None: ...
+    def reset(self, world: World) -> None:
+        """A new world (start, reset, task change)."""
 
-    def extras(self) -> dict: ...
+    def on_frame(self, frame: CameraFrame) -> None:
+        """A new overhead camera frame."""
 
-    def reset(self, world: World) -> None: ...
+    def tick(self, world: World) -> None:
+        """Once per loop tick, after physics advanced: read sensors, submit commands."""
+
+    def handle(self, payload: dict) -> None:
+        """A command from a browser addressed to this agent (`AgentCommand`); BadInput if bad."""
+        raise BadInput(f"agent {self.name}", "commands this agent understands, got " + repr(payload))
+
+    def suggestion(self) -> SuggestionView | None:
+        return None
+
+    def proposed_assist(self) -> RobotAssist | None:
+        return None
+
+    def extras(self) -> dict:
+        """Data for this agent's own viewer panel (see `Viewer.add_panel`)."""
+        return {}
 
 
 @dataclass
@@ -65,12 +82,12 @@ class LoopStats:
 
 class App:
     def __init__(self, task: str, seed: int = 0, viewer=None, scenario: Scenario | None = None,
-                 replay: bool = False, observers: list[Observer] | None = None):
+                 replay: bool = False, agents: list[Agent] | None = None):
         self.task_name, self.seed = task, seed
         self.viewer = viewer
         self.scenario = scenario
         self.replay = replay
-        self.observers = list(observers or [])
+        self.agents = list(agents or [])
         self.playing = True
         self.speed = 1.0
         self.stats = LoopStats()
@@ -97,8 +114,8 @@ class App:
         self.assist = None
         self.frame = self.world.render()
         self.frame_seq += 1
-        for observer in self.observers:
-            observer.reset(self.world)
+        for agent in self.agents:
+            agent.reset(self.world)
         if self.viewer is not None:
             self.viewer.show_scene(describe(self.world), list(self.world.task.actions), available_tasks())
 
@@ -137,13 +154,14 @@ class App:
             if world.camera.due(world.time):
                 self.frame = world.render()
                 self.frame_seq += 1
-                for observer in self.observers:
-                    observer.observe(self.frame)
-        self._report_refusals()
-        for observer in self.observers:
-            proposal = observer.proposed_assist()
+                for agent in self.agents:
+                    agent.on_frame(self.frame)
+        for agent in self.agents:
+            agent.tick(world)
+            proposal = agent.proposed_assist()
             if proposal is not None:
                 self.assist = proposal
+        self._report_refusals()
 
     def _feed_script(self) -> None:
         """Submit the scenario's next human step once the human is free."""
@@ -205,6 +223,12 @@ class App:
             self.assist = None
         elif isinstance(command, RejectAssist):
             self.assist = None
+        elif isinstance(command, AgentCommand):
+            agent = next((a for a in self.agents if a.name == command.agent), None)
+            if agent is None:
+                raise BadInput("agent", f"one of {', '.join(a.name for a in self.agents) or 'no agents'}, "
+                                        f"got {command.agent!r}")
+            agent.handle(dict(command.payload))
 
     # ------------------------------------------------------------------ publishing
 
@@ -217,9 +241,9 @@ class App:
         if world.robot is not None and world.robot.busy:
             activity += " · robot: moving"
         suggestion, extras = None, {}
-        for observer in self.observers:
-            suggestion = observer.suggestion() or suggestion
-            extras.update(observer.extras())
+        for agent in self.agents:
+            suggestion = agent.suggestion() or suggestion
+            extras.update(agent.extras())
         appearance = {(name, link): rgba for name, body in world.bodies.items()
                       for link, rgba in body.colour_overrides.items()}
         self.viewer.publish(ViewState(

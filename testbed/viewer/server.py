@@ -201,6 +201,10 @@ class Viewer:
         self._put(DoHumanAction(action, client_id=client_id))
         return True
 
+    def send(self, command: Command) -> None:
+        """Queue a command for the loop (panels added by later layers use this)."""
+        self._put(command)
+
     def _put(self, command: Command) -> None:
         self.commands.put(command)
 

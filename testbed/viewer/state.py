@@ -102,3 +102,11 @@ class ApproveAssist(Command):
 @dataclass(frozen=True)
 class RejectAssist(Command):
     pass
+
+
+@dataclass(frozen=True)
+class AgentCommand(Command):
+    """A command for one agent of the loop (the bear's feedback buttons, say)."""
+
+    agent: str
+    payload: tuple[tuple[str, Any], ...] = ()
