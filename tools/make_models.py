@@ -301,7 +301,8 @@ def hand(side: str) -> str:
 
     Palm frame: x towards the fingers, z out of the back of the hand, so a palm-down hand
     reaching forward has z up. The right thumb is on +y, the left on -y. Finger flexion is a
-    positive rotation about +y (fingertips curl towards -z, into the palm).
+    positive rotation about +y (fingertips curl towards -z, into the palm); each finger also
+    spreads at its knuckle (`<finger>_abd`, positive towards the thumb).
     """
     s = 1.0 if side == "right" else -1.0
     parts = [link("anchor", [])]
@@ -330,8 +331,14 @@ def hand(side: str) -> str:
               collide=False),
     ])
     for finger, (lengths, y) in FINGERS.items():
-        parent = "palm"
-        origin = (PALM[0] / 2, s * y, 0.0)
+        # abduction at the knuckle (spreading the fingers apart), then the three flexions;
+        # positive abduction turns a finger towards the thumb side
+        knuckle = f"{finger}_knuckle"
+        parts.append(link(knuckle, [], mass=0.002, inertia=1e-8))
+        parts.append(joint(f"{finger}_abd", "revolute", "palm", knuckle, xyz=(PALM[0] / 2, s * y, 0.0),
+                           axis=(0, 0, s * 1.0), lower=-0.45, upper=0.45, effort=2, velocity=8))
+        parent = knuckle
+        origin = (0.0, 0.0, 0.0)
         for seg, length in zip(("proximal", "middle", "distal"), lengths):
             child = f"{finger}_{seg}"
             jname = {"proximal": "mcp", "middle": "pip", "distal": "dip"}[seg]
@@ -359,7 +366,7 @@ def hand(side: str) -> str:
                            lower=-0.3, upper=1.6, effort=4, velocity=8))
         parent, origin, rpy = child, (length, 0, 0), (0, 0, 0)
     parts += frame("thumb_tip", parent, (thumb[-1][1], 0, 0))
-    return robot(f"hand_{side}", parts, f"Human {side} hand and forearm, skin-toned, 15 finger joints.")
+    return robot(f"hand_{side}", parts, f"Human {side} hand and forearm, skin-toned, 20 finger joints.")
 
 
 # --------------------------------------------------------------------------- bear

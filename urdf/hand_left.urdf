@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Human left hand and forearm, skin-toned, 15 finger joints.
+<!-- Human left hand and forearm, skin-toned, 20 finger joints.
      Written by tools/make_models.py; edit that and rerun. -->
 <robot name="hand_left">
   <link name="anchor">
@@ -72,6 +72,15 @@
     <parent link="palm"/><child link="forearm"/>
     <origin xyz="-0.165 0 0.002" rpy="0 0 0"/>
   </joint>
+  <link name="index_knuckle">
+    <inertial><origin xyz="0 0 0"/><mass value="0.002"/><inertia ixx="1e-08" iyy="1e-08" izz="1e-08" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+  <joint name="index_abd" type="revolute">
+    <parent link="palm"/><child link="index_knuckle"/>
+    <origin xyz="0.045 -0.03 0" rpy="0 0 0"/>
+    <axis xyz="0 0 -1"/>
+    <limit lower="-0.45" upper="0.45" effort="2" velocity="8"/>
+  </joint>
   <link name="index_proximal">
     <inertial><origin xyz="0 0 0"/><mass value="0.01"/><inertia ixx="1e-06" iyy="1e-06" izz="1e-06" ixy="0" ixz="0" iyz="0"/></inertial>
     <contact><lateral_friction value="1.2"/></contact>
@@ -79,8 +88,8 @@
     <collision><origin xyz="0.022 0 0" rpy="0 1.5708 0"/><geometry><capsule radius="0.0085" length="0.0355"/></geometry></collision>
   </link>
   <joint name="index_mcp" type="revolute">
-    <parent link="palm"/><child link="index_proximal"/>
-    <origin xyz="0.045 -0.03 0" rpy="0 0 0"/>
+    <parent link="index_knuckle"/><child link="index_proximal"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.3" upper="1.75" effort="4" velocity="8"/>
   </joint>
@@ -115,6 +124,15 @@
     <parent link="index_distal"/><child link="index_tip"/>
     <origin xyz="0.02 0 0" rpy="0 0 0"/>
   </joint>
+  <link name="middle_knuckle">
+    <inertial><origin xyz="0 0 0"/><mass value="0.002"/><inertia ixx="1e-08" iyy="1e-08" izz="1e-08" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+  <joint name="middle_abd" type="revolute">
+    <parent link="palm"/><child link="middle_knuckle"/>
+    <origin xyz="0.045 -0.01 0" rpy="0 0 0"/>
+    <axis xyz="0 0 -1"/>
+    <limit lower="-0.45" upper="0.45" effort="2" velocity="8"/>
+  </joint>
   <link name="middle_proximal">
     <inertial><origin xyz="0 0 0"/><mass value="0.01"/><inertia ixx="1e-06" iyy="1e-06" izz="1e-06" ixy="0" ixz="0" iyz="0"/></inertial>
     <contact><lateral_friction value="1.2"/></contact>
@@ -122,8 +140,8 @@
     <collision><origin xyz="0.024 0 0" rpy="0 1.5708 0"/><geometry><capsule radius="0.0085" length="0.0395"/></geometry></collision>
   </link>
   <joint name="middle_mcp" type="revolute">
-    <parent link="palm"/><child link="middle_proximal"/>
-    <origin xyz="0.045 -0.01 0" rpy="0 0 0"/>
+    <parent link="middle_knuckle"/><child link="middle_proximal"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.3" upper="1.75" effort="4" velocity="8"/>
   </joint>
@@ -158,6 +176,15 @@
     <parent link="middle_distal"/><child link="middle_tip"/>
     <origin xyz="0.021 0 0" rpy="0 0 0"/>
   </joint>
+  <link name="ring_knuckle">
+    <inertial><origin xyz="0 0 0"/><mass value="0.002"/><inertia ixx="1e-08" iyy="1e-08" izz="1e-08" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+  <joint name="ring_abd" type="revolute">
+    <parent link="palm"/><child link="ring_knuckle"/>
+    <origin xyz="0.045 0.01 0" rpy="0 0 0"/>
+    <axis xyz="0 0 -1"/>
+    <limit lower="-0.45" upper="0.45" effort="2" velocity="8"/>
+  </joint>
   <link name="ring_proximal">
     <inertial><origin xyz="0 0 0"/><mass value="0.01"/><inertia ixx="1e-06" iyy="1e-06" izz="1e-06" ixy="0" ixz="0" iyz="0"/></inertial>
     <contact><lateral_friction value="1.2"/></contact>
@@ -165,8 +192,8 @@
     <collision><origin xyz="0.0225 0 0" rpy="0 1.5708 0"/><geometry><capsule radius="0.0085" length="0.0365"/></geometry></collision>
   </link>
   <joint name="ring_mcp" type="revolute">
-    <parent link="palm"/><child link="ring_proximal"/>
-    <origin xyz="0.045 0.01 0" rpy="0 0 0"/>
+    <parent link="ring_knuckle"/><child link="ring_proximal"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.3" upper="1.75" effort="4" velocity="8"/>
   </joint>
@@ -201,6 +228,15 @@
     <parent link="ring_distal"/><child link="ring_tip"/>
     <origin xyz="0.02 0 0" rpy="0 0 0"/>
   </joint>
+  <link name="little_knuckle">
+    <inertial><origin xyz="0 0 0"/><mass value="0.002"/><inertia ixx="1e-08" iyy="1e-08" izz="1e-08" ixy="0" ixz="0" iyz="0"/></inertial>
+  </link>
+  <joint name="little_abd" type="revolute">
+    <parent link="palm"/><child link="little_knuckle"/>
+    <origin xyz="0.045 0.029 0" rpy="0 0 0"/>
+    <axis xyz="0 0 -1"/>
+    <limit lower="-0.45" upper="0.45" effort="2" velocity="8"/>
+  </joint>
   <link name="little_proximal">
     <inertial><origin xyz="0 0 0"/><mass value="0.01"/><inertia ixx="1e-06" iyy="1e-06" izz="1e-06" ixy="0" ixz="0" iyz="0"/></inertial>
     <contact><lateral_friction value="1.2"/></contact>
@@ -208,8 +244,8 @@
     <collision><origin xyz="0.018 0 0" rpy="0 1.5708 0"/><geometry><capsule radius="0.0085" length="0.0275"/></geometry></collision>
   </link>
   <joint name="little_mcp" type="revolute">
-    <parent link="palm"/><child link="little_proximal"/>
-    <origin xyz="0.045 0.029 0" rpy="0 0 0"/>
+    <parent link="little_knuckle"/><child link="little_proximal"/>
+    <origin xyz="0 0 0" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
     <limit lower="-0.3" upper="1.75" effort="4" velocity="8"/>
   </joint>

@@ -62,8 +62,7 @@ def _set_down(human: "SimulatedHuman", prop: Body) -> Iterator[Motion]:
     drop = hand.drive.copy()
     drop[2] -= pos[2] - z
     yield hand.move(drop, human.variation.t(0.6))
-    yield Do(hand.release)
-    yield hand.shape("Empty", 0.25)
+    yield hand.shape("Empty", 0.25, at_half=hand.release)
     yield hand.move(hand.drive + [0, 0, 0.08, 0, 0, 0], 0.4)
     yield Do(lambda: hand.restore_contacts(prop))
 

@@ -4,7 +4,8 @@ The five gestures of the IRL paper's Fig. 4 / Table 1 are what the gesture CNN l
 hand forms the one that goes with each phase of an action (Table 1: Empty goes with grasp pot
 and stop, Grip with place cup, GripTrans with place pot and pour water, Spoon with spooning
 coffee powder, Hold with holding the cup). `Point` is the extended index finger of the HBKN
-paper's pointing behaviour. Angles are radians of flexion (positive curls towards the palm).
+paper's pointing behaviour. Angles are radians of flexion (positive curls towards the palm) and of spread at the
+knuckles (`<finger>_abd`, see SPREAD).
 """
 
 from __future__ import annotations
@@ -12,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 FINGERS = ("index", "middle", "ring", "little")
-FINGER_JOINTS = tuple(f"{f}_{j}" for f in FINGERS for j in ("mcp", "pip", "dip"))
+FINGER_JOINTS = tuple(f"{f}_{j}" for f in FINGERS for j in ("abd", "mcp", "pip", "dip"))
 THUMB_JOINTS = ("thumb_abd", "thumb_cmc", "thumb_mcp", "thumb_ip")
 HAND_JOINTS = FINGER_JOINTS + THUMB_JOINTS
 
@@ -29,9 +30,15 @@ GESTURE_ACTIONS = {
 }
 
 
-def _shape(fingers: dict[str, tuple[float, float, float]], thumb: tuple[float, float, float, float]) -> dict[str, float]:
+#: How far each finger turns when the hand spreads by one unit (index towards the thumb).
+SPREAD = {"index": 1.0, "middle": 0.3, "ring": -0.4, "little": -1.0}
+
+
+def _shape(fingers: dict[str, tuple[float, float, float]], thumb: tuple[float, float, float, float],
+           spread: float = 0.0) -> dict[str, float]:
     angles = {}
     for finger in FINGERS:
+        angles[f"{finger}_abd"] = spread * SPREAD[finger]
         for joint, value in zip(("mcp", "pip", "dip"), fingers[finger]):
             angles[f"{finger}_{joint}"] = value
     angles.update(dict(zip(THUMB_JOINTS, thumb)))
@@ -43,12 +50,12 @@ def _all(curl: tuple[float, float, float]) -> dict[str, tuple[float, float, floa
 
 
 GESTURES: dict[str, dict[str, float]] = {
-    # open, relaxed hand
-    "Empty": _shape(_all((0.08, 0.10, 0.05)), (0.15, 0.05, 0.05, 0.05)),
-    # a claw over the rim: holding the cup from above
-    "Hold": _shape(_all((0.70, 0.55, 0.35)), (0.90, 0.45, 0.35, 0.25)),
-    # a firm cylindrical wrap: gripping the cup to carry it
-    "Grip": _shape(_all((1.05, 0.90, 0.55)), (1.10, 0.70, 0.50, 0.40)),
+    # open, relaxed hand, fingers a little apart
+    "Empty": _shape(_all((0.08, 0.10, 0.05)), (0.15, 0.05, 0.05, 0.05), spread=0.12),
+    # a claw over the rim, fingers spread round it: holding the cup from above
+    "Hold": _shape(_all((0.70, 0.55, 0.35)), (0.90, 0.45, 0.35, 0.25), spread=0.35),
+    # a firm wrap, fingers together: gripping the cup to carry it
+    "Grip": _shape(_all((1.05, 0.90, 0.55)), (1.10, 0.70, 0.50, 0.40), spread=-0.05),
     # a fist round the pot handle
     "GripTrans": _shape(_all((1.45, 1.50, 1.00)), (1.20, 0.90, 0.60, 0.50)),
     # a pinch on the spoon handle: index and thumb, the others curled

@@ -79,15 +79,17 @@ class Hand:
 
     def fingertip_offset(self, fingers: np.ndarray, finger: str = "middle") -> np.ndarray:
         """Where a finger's tip is in the palm frame (forward x, up z) for given finger joint
-        angles: planar forward kinematics over the finger's joints, read from the model."""
-        names = [f"{finger}_mcp", f"{finger}_pip", f"{finger}_dip"]
-        angles = [fingers[HAND_JOINTS.index(n)] for n in names]
-        origins = [self._joint_origin(n) for n in names] + [self._joint_origin(f"{finger}_tip")]
-        point = np.array(origins[0][[0, 2]])
+        angles: planar forward kinematics over the finger's flexion joints, read from the
+        model (the finger's spread is ignored: it barely moves the tip forward or down)."""
+        flexions = [f"{finger}_mcp", f"{finger}_pip", f"{finger}_dip"]
+        angles = [fingers[HAND_JOINTS.index(n)] for n in flexions]
+        knuckle = self._joint_origin(f"{finger}_abd") + self._joint_origin(f"{finger}_mcp")
+        lengths = [float(np.linalg.norm(self._joint_origin(n))) for n in (f"{finger}_pip", f"{finger}_dip",
+                                                                           f"{finger}_tip")]
+        point = np.array(knuckle[[0, 2]])
         phi = 0.0
-        for k, angle in enumerate(angles):
+        for angle, length in zip(angles, lengths):
             phi += angle
-            length = float(np.linalg.norm(origins[k + 1]))
             point = point + length * np.array([np.cos(phi), -np.sin(phi)])
         return point
 
@@ -163,14 +165,17 @@ class Hand:
     # ------------------------------------------------------------------ motions
 
     def move(self, goal, duration: float, gesture: str | None = None, arc: float = 0.0,
-             phase: Phase | None = None, finger_goal: np.ndarray | None = None) -> "Move":
+             phase: Phase | None = None, finger_goal: np.ndarray | None = None,
+             at_half: Callable[[], None] | None = None) -> "Move":
         """A minimum-jerk move of the drive to `goal` (6 values), optionally lifting by `arc`
-        metres at mid-way (a reaching arc) and changing gesture on the way."""
-        return Move(self, np.asarray(goal, float), duration, gesture, arc, phase, finger_goal)
+        metres at mid-way (a reaching arc) and changing gesture on the way. `at_half` runs
+        once, half-way, the moment the gesture becomes the new one: a grip takes hold, or lets
+        go, as the fingers pass half-way (so what the camera sees and what holds agree)."""
+        return Move(self, np.asarray(goal, float), duration, gesture, arc, phase, finger_goal, at_half)
 
     def shape(self, gesture: str, duration: float, phase: Phase | None = None,
-              finger_goal: np.ndarray | None = None) -> "Move":
-        return Move(self, None, duration, gesture, 0.0, phase, finger_goal)
+              finger_goal: np.ndarray | None = None, at_half: Callable[[], None] | None = None) -> "Move":
+        return Move(self, None, duration, gesture, 0.0, phase, finger_goal, at_half)
 
     def follow(self, path: Callable[[float], np.ndarray], duration: float, phase: Phase | None = None) -> "Follow":
         """Track an arbitrary drive path `path(t)` for `duration` s (a wave, a throw)."""
@@ -186,9 +191,11 @@ class Move(Motion):
     arc: float
     phase: Phase | None
     finger_goal: np.ndarray | None = None
+    at_half: Callable[[], None] | None = None
 
     def begin(self, now: float) -> None:
         self.t0 = now
+        self._half_done = False
         self.start = self.hand.drive.copy()
         self.finger_start = self.hand.fingers.copy()
         self.start_gesture = self.hand.gesture
@@ -217,6 +224,9 @@ class Move(Motion):
             hand.finger_velocity = delta * rate
             # a transitive frame is labelled with the closer of the two gestures
             hand.gesture = self.gesture if (self.gesture and s >= 0.5) else self.start_gesture
+        if self.at_half is not None and not self._half_done and s >= 0.5:
+            self._half_done = True
+            self.at_half()
         if u >= 1.0:
             hand.drive_velocity = np.zeros(6)
             hand.finger_velocity = np.zeros_like(hand.finger_velocity)

@@ -257,8 +257,7 @@ class SimulatedHuman:
                          phase=Phase("Empty", TRANSPORT_EMPTY))
         yield Do(lambda: hand.body.set_collision_with(prop, False))
         yield hand.move([*g, yaw, 0.0, 0.0], v.t(DESCEND), phase=Phase("Empty", GRASP))
-        yield hand.shape(gesture, v.t(CLOSE), Phase(gesture, GRASP), fingers)
-        yield Do(lambda: hand.attach(prop))
+        yield hand.shape(gesture, v.t(CLOSE), Phase(gesture, GRASP), fingers, at_half=lambda: hand.attach(prop))
         lift = hand.drive.copy()
         yield hand.move(lift + [0, 0, 0.12 * v.amplitude, 0, 0, 0], v.t(LIFT),
                         phase=Phase(gesture, TRANSPORT_LOADED))
@@ -308,10 +307,10 @@ class SimulatedHuman:
                          phase=Phase(carry, TRANSPORT_LOADED))
         yield hand.move(low, v.t(LOWER), phase=Phase(carry, TRANSPORT_LOADED))
         yield Until(lambda: np.abs(hand.measured_drive()[:3] - hand.drive[:3]).max() < 0.004, 0.4)
-        yield Do(hand.release)
-        # open while rising, so uncurling fingertips lift off instead of sweeping what is below
-        yield hand.move(low + [0, 0, 0.025, 0, 0, 0], v.t(OPEN), "Empty", phase=Phase("Empty", RELEASE),
-                        finger_goal=self._jittered("Empty"))
+        # open while rising a little, so uncurling fingertips lift off instead of sweeping what
+        # is below; the grip lets go half-way open
+        yield hand.move(low + [0, 0, 0.012, 0, 0, 0], v.t(OPEN), "Empty", phase=Phase("Empty", RELEASE),
+                        finger_goal=self._jittered("Empty"), at_half=hand.release)
         yield hand.move(low + [0, 0, 0.07, 0, 0, 0], v.t(LIFT), phase=Phase("Empty", RELEASE))
         yield Do(lambda: hand.restore_contacts(prop))
         yield from self.rest(phase=Phase("Empty", TRANSPORT_EMPTY))

@@ -71,6 +71,7 @@ class CameraIntrinsics:
     far: float
     view: tuple[float, ...]  # 4x4 view matrix, column-major as OpenGL / PyBullet give it
     projection: tuple[float, ...]  # 4x4 projection matrix, column-major
+    window: tuple[int, int, int, int] | None = None  # (col, row, sensor w, sensor h) of a window readout
 
     def project(self, points: np.ndarray) -> np.ndarray:
         """World points (N x 3) to pixel coordinates (N x 2: column, row) in the image."""
@@ -86,7 +87,20 @@ class CameraIntrinsics:
 
     @property
     def focal_px(self) -> float:
-        return self.height / 2 / np.tan(np.radians(self.fov_deg) / 2)
+        """Focal length in pixels (from the projection matrix: right for windows too)."""
+        return float(self.projection[5]) * self.height / 2
+
+    def unproject(self, cols, rows, depth) -> np.ndarray:
+        """Pixels (column, row) with metric depth (distance from the camera plane, as in
+        `CameraFrame.depth`) back to world points (N x 3)."""
+        cols, rows, depth = (np.atleast_1d(np.asarray(a, dtype=float)) for a in (cols, rows, depth))
+        n, f = self.near, self.far
+        ndc_z = (f + n - 2 * f * n / depth) / (f - n)
+        ndc = np.stack([2 * cols / self.width - 1, 1 - 2 * rows / self.height, ndc_z, np.ones_like(depth)], axis=1)
+        view = np.asarray(self.view).reshape(4, 4).T
+        proj = np.asarray(self.projection).reshape(4, 4).T
+        world = ndc @ np.linalg.inv(proj @ view).T
+        return world[:, :3] / world[:, 3:4]
 
 
 @dataclass(frozen=True)

@@ -100,9 +100,10 @@ class CameraSpec:
 @dataclass(config=_STRICT)
 class HumanSpec:
     hands: tuple[Literal["right", "left"], ...] = ("right", "left")
-    #: where each palm waits between actions (x, y, z)
+    #: where each palm waits between actions (x, y, z): the right over the table's front
+    #: edge, the idle left in the lap, in front of the table and below its top
     rest: dict[str, Vec3] = Field(default_factory=lambda: {
-        "right": (0.16, -0.40, 0.86), "left": (-0.22, -0.42, 0.86)})
+        "right": (0.16, -0.40, 0.86), "left": (-0.24, -0.64, 0.73)})
     #: the hand that manipulates props
     working_hand: Literal["right", "left"] = "right"
 
