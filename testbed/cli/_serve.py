@@ -19,6 +19,16 @@ def add_server_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print one JSON summary when it exits")
 
 
+def perception_for(viewer) -> list:
+    """The perception agent (gestures and the object layer from the camera), its panel added
+    to the viewer: every served scene has it."""
+    from testbed.app.perception_agent import PerceptionAgent
+    from testbed.viewer.perception_panel import PerceptionPanel
+
+    viewer.add_panel(PerceptionPanel())
+    return [PerceptionAgent()]
+
+
 def serve(args: argparse.Namespace, app, viewer) -> int:
     """Print where to look, tick until interrupted (or --steps), then say what happened."""
     print(f"testbed: serving {app.task_name} at {viewer.url}", file=sys.stderr, flush=True)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from testbed.app.loop import App
-from testbed.cli._serve import add_server_options, serve
+from testbed.cli._serve import add_server_options, perception_for, serve
 from testbed.tasks.loader import load_task
 from testbed.viewer.server import Viewer
 
@@ -22,7 +22,7 @@ def run(args: argparse.Namespace) -> int:
     task = load_task(args.task)  # a bad task is exit 2 before any port is taken
     viewer = Viewer(host=args.host, port=args.port, read_only=args.read_only)
     try:
-        app = App(task.path, seed=args.seed, viewer=viewer)
+        app = App(task.path, seed=args.seed, viewer=viewer, agents=perception_for(viewer))
     except BaseException:
         viewer.close()
         raise

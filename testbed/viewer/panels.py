@@ -18,7 +18,11 @@ WARNING_COLOUR = "#d69e2e"  # the yellow of the corrected command in the IRL pap
 
 
 class Panel:
+    """`order` places the panel's folder among the others (smaller first): status 10,
+    suggestion 20, camera 30, perception 35, assist 40, controls 90."""
+
     title = "panel"
+    order = 50.0
 
     def build(self, gui: viser.GuiApi) -> None:  # pragma: no cover - interface
         raise NotImplementedError
@@ -31,6 +35,7 @@ class StatusPanel(Panel):
     """Task, step, simulated time, frame rate; refreshed at most `rate_hz` times a second."""
 
     title = "Status"
+    order = 10.0
 
     def __init__(self, rate_hz: float = 5.0):
         self.period = 1.0 / rate_hz
@@ -59,6 +64,7 @@ class CameraPanel(Panel):
     `max_hz` times a wall-clock second (a fast-forwarded loop renders more often)."""
 
     title = "Overhead camera"
+    order = 30.0
 
     def __init__(self, quality: int = 80, max_hz: float = 10.0):
         self.quality = quality
@@ -81,6 +87,7 @@ class CameraPanel(Panel):
 
 class SuggestionPanel(Panel):
     title = "Suggestion"
+    order = 20.0
 
     def build(self, gui) -> None:
         self._html = gui.add_html(self._render(None))
@@ -107,6 +114,7 @@ class AssistPanel(Panel):
     """Shows the robot assist waiting for approval (the buttons are in the controls)."""
 
     title = "Robot assist"
+    order = 40.0
 
     def build(self, gui) -> None:
         self._text = gui.add_markdown("Robot assist: none")

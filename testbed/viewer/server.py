@@ -84,7 +84,7 @@ class Viewer:
         return f"http://{host}:{self.port}"
 
     def add_panel(self, panel: Panel) -> None:
-        with self.server.gui.add_folder(panel.title):
+        with self.server.gui.add_folder(panel.title, order=panel.order):
             panel.build(self.server.gui)
         self.panels.append(panel)
 
@@ -154,7 +154,7 @@ class Viewer:
 
     def _build_controls(self) -> None:
         gui = self.server.gui
-        with gui.add_folder("Controls"):
+        with gui.add_folder("Controls", order=90.0):
             play, pause, step, reset = (gui.add_button(t) for t in ("Play", "Pause", "Step", "Reset"))
             play.on_click(lambda e: self._put(Play(client_id=e.client_id)))
             pause.on_click(lambda e: self._put(Pause(client_id=e.client_id)))

@@ -1,0 +1,57 @@
+"""The perception agent: each overhead frame through the motion and object layers.
+
+On each camera frame it finds the hand, reads the hand's close-up from the high-resolution
+sensor (the only thing it asks of the world: a window of the camera), and keeps the latest
+`Observation` for the intention model and the viewer. When a scene starts it learns what the
+props look like from one labelled frame (set-up, like showing the camera the objects).
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+from testbed.app.loop import Agent
+from testbed.perception.objects import ObjectLayer
+from testbed.perception.observation import Observation, Perception
+from testbed.perception.pipeline import GestureReader
+from testbed.sim.world import World
+from testbed.training.object_data import appearance_for, scene_geometry
+
+
+#: The IRL paper's Table 1 read as which prop each gesture holds (when the task has it).
+GRASP_HINTS = {"Spoon": "spoon", "GripTrans": "pot", "Hold": "cup"}
+
+
+class PerceptionAgent(Agent):
+    name = "perception"
+
+    def __init__(self, reader: GestureReader | None = None, history: int = 600):
+        self.reader = reader or GestureReader.from_weights()
+        self.latest: Observation | None = None
+        self.history: deque[Observation] = deque(maxlen=history)
+        self.world: World | None = None
+
+    def reset(self, world: World) -> None:
+        self.world = world
+        table = world.task.table
+        layer = ObjectLayer(appearance_for(world), scene_geometry(world), grasp_hints=dict(GRASP_HINTS))
+        self.perception = Perception(self.reader, layer, table.height, (table.size[0] / 2, table.size[1] / 2))
+        self.latest = None
+        self.history.clear()
+
+    def on_frame(self, frame) -> None:
+        location = self.perception.locate(frame)
+        close_up = None
+        if location is not None:
+            sensor = (self.reader.sensor, self.reader.sensor)
+            close_up = self.world.camera.render_window(frame.time, location.window_centre, location.window_size, sensor)
+        self.latest = self.perception.observe(frame, location, close_up)
+        self.history.append(self.latest)
+
+    def extras(self) -> dict:
+        o = self.latest
+        if o is None:
+            return {}
+        return {"perception": {"gesture": o.gesture, "confidence": o.confidence, "baseline": o.baseline_gesture,
+                               "stack": list(o.objects.stack), "cup": o.objects.cup_content,
+                               "held": o.objects.held, "areas": dict(o.objects.areas), "time": o.time}}

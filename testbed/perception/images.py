@@ -1,0 +1,89 @@
+"""Checking and converting the images perception is given (numpy arrays, nothing else).
+
+A corrupt or wrong-sized image is a clear `BadInput`, never a numpy traceback. Colour
+conversions here are the only place channel orders are decided: frames are RGB uint8;
+OpenCV's YCrCb puts the channels in the order Y, Cr, Cb.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from testbed.errors import BadInput, Problem
+
+MIN_SIDE = 16
+
+
+def check_rgb(image, source: str = "image") -> np.ndarray:
+    """An H x W x 3 uint8 RGB frame, or BadInput saying what is wrong with it."""
+    if not isinstance(image, np.ndarray):
+        raise BadInput(source, Problem("", "an H x W x 3 uint8 RGB array", type(image).__name__))
+    if image.ndim != 3 or image.shape[2] not in (3, 4):
+        raise BadInput(source, Problem("shape", "H x W x 3 (RGB)", str(image.shape)))
+    if image.shape[0] < MIN_SIDE or image.shape[1] < MIN_SIDE:
+        raise BadInput(source, Problem("shape", f"at least {MIN_SIDE} x {MIN_SIDE} pixels", str(image.shape[:2])))
+    if image.dtype != np.uint8:
+        raise BadInput(source, Problem("dtype", "uint8", str(image.dtype)))
+    return np.ascontiguousarray(image[:, :, :3])
+
+
+def check_mask(mask, shape: tuple[int, int] | None = None, source: str = "mask") -> np.ndarray:
+    if not isinstance(mask, np.ndarray) or mask.ndim != 2:
+        raise BadInput(source, Problem("shape", "an H x W array", getattr(mask, "shape", type(mask).__name__)))
+    if shape is not None and mask.shape != tuple(shape):
+        raise BadInput(source, Problem("shape", f"{shape}", str(mask.shape)))
+    return mask.astype(bool)
+
+
+def read_rgb(path: str | Path) -> np.ndarray:
+    """An image file as RGB uint8; BadInput if it is missing, not an image, or too small."""
+    file = Path(path)
+    if not file.is_file():
+        raise BadInput(file, Problem("", "an image file", "no such file"))
+    data = cv2.imread(str(file), cv2.IMREAD_COLOR)
+    if data is None:
+        raise BadInput(file, Problem("", "a readable image (PNG, JPEG)", "cannot be decoded"))
+    return check_rgb(data[:, :, ::-1].copy(), str(file))
+
+
+GREY_REFERENCE = 150.0
+
+
+def grey_world_gains(rgb: np.ndarray, reference: float = GREY_REFERENCE) -> np.ndarray:
+    """Colour constancy by the grey-world assumption: per-channel gains that make the
+    frame's mean a neutral grey of brightness `reference`. Taken from the overhead frame,
+    where the table dominates, so a tinted, brighter or dimmer light is largely undone; a
+    close-up of the same camera at the same moment reuses these gains (its own mean is
+    mostly hand, and would bleach the skin)."""
+    means = rgb.reshape(-1, 3).mean(axis=0)
+    return reference / np.maximum(means, 1.0)
+
+
+def apply_gains(rgb: np.ndarray, gains: np.ndarray) -> np.ndarray:
+    return np.clip(rgb.astype(np.float32) * np.asarray(gains, np.float32), 0, 255).astype(np.uint8)
+
+
+def grey_world(rgb: np.ndarray, reference: float = GREY_REFERENCE) -> np.ndarray:
+    """The frame white-balanced by its own grey-world gains."""
+    return apply_gains(rgb, grey_world_gains(rgb, reference))
+
+
+LUMA_REFERENCE = 128.0
+LUMA_FLOOR = 24.0
+
+
+def to_crcb(rgb: np.ndarray) -> np.ndarray:
+    """Shading-normalised chroma (Cr, Cb) of an RGB frame, uint8, H x W x 2.
+
+    In YCbCr the chroma of a surface under white light grows with its brightness
+    (Cr - 128 is proportional to R - Y), so the shaded side of a forearm has paler chroma
+    than its lit side. Scaling the chroma offsets by LUMA_REFERENCE / Y takes that out:
+    a surface's normalised (Cr, Cb) is the same lit or in shade. Y below LUMA_FLOOR (black)
+    is treated as the floor, so noise in the dark is not amplified without bound."""
+    ycrcb = cv2.cvtColor(rgb, cv2.COLOR_RGB2YCrCb).astype(np.float32)
+    scale = LUMA_REFERENCE / np.maximum(ycrcb[:, :, :1], LUMA_FLOOR)
+    chroma = 128.0 + (ycrcb[:, :, 1:3] - 128.0) * scale
+    return np.clip(np.round(chroma), 0, 255).astype(np.uint8)

@@ -1,0 +1,424 @@
+"""The object layer (IRL paper, Fig. 3): props' positions, colours and areas from the overhead
+frame, the stack of cubes, the cup's content and which prop is in the hand.
+
+From an RGB-D frame: the depth turns every pixel into a height above the table, colour says
+which prop a pixel belongs to. Each prop has an appearance learned once, when the scene is
+set up (`calibrate_appearance`: its colour, the height of its top at rest, its size), the way
+a camera system is shown the objects before a session. At run time only RGB and depth are
+used; ground truth never.
+
+Seen from above, a stack shows only its top cube, and a hand over the stack or the cup hides
+them: the layer keeps a memory and updates it from what it sees (a cube seen on top at level
+n with the others gone from the table was stacked; the top gone and the one below showing was
+removed), and keeps the last reading while a thing is hidden. The motion layer helps where
+the eye cannot: a closed hand against a prop has taken it, and the hand opening lets go of
+it where it was last seen (onto the stack, if it was brought down over it) — the paper's
+state is the object layer and the gesture together.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import cv2
+import numpy as np
+
+from testbed.perception.images import apply_gains, check_rgb, grey_world_gains
+
+CONTENTS = ("empty", "water", "coffee_powder", "water_coffee")
+LIFTED = 0.03  # a prop this much higher than at rest is off the table: in a hand
+SEARCH = 0.2  # metres around where a prop was last seen (it cannot have gone further in a frame)
+HIGHEST = 0.35  # nothing the human carries is this much higher than it stands
+TOLERANCE_FLOOR = (16.0, 7.0, 7.0)  # Y, Cr, Cb
+TOLERANCE_CAP = (40.0, 18.0, 18.0)
+GRASP_REACH = 0.12  # a closing hand takes a prop whose middle is this close to the hand's
+HINTED_REACH = 0.2  # ... or this close, if the gesture is the one for that prop (a spoon is long)
+SEEN_MIN_PIXELS = 4
+TOP_PERCENTILE = 95  # a prop's top: this percentile of its pixels' heights (at set-up and at run time)
+
+
+def _ycc(rgb: np.ndarray) -> np.ndarray:
+    """Y, Cr, Cb as float32 (plain, not shading-normalised: props are told apart by luma too)."""
+    return cv2.cvtColor(rgb, cv2.COLOR_RGB2YCrCb).astype(np.float32)
+
+
+@dataclass(frozen=True)
+class Appearance:
+    """How a prop looks from above: its colours (a pot is a dark lid, a steel body and a
+    black handle), each a centre and a tolerance in white-balanced Y, Cr, Cb."""
+
+    name: str
+    colours: tuple[tuple[tuple[float, float, float], tuple[float, float, float]], ...]
+    rest_height: float  # top of the prop above the table at rest, metres
+    area_m2: float  # its area seen from above
+    stackable: bool = False
+    container: bool = False
+    home: tuple[float, float, float] = (0.0, 0.0, 0.0)  # where it stood when it was learnt
+    content_depth: float = 0.0  # a container's content surface below its rim, metres
+
+
+@dataclass(frozen=True)
+class SceneGeometry:
+    """What is known of the workspace: the table and its areas (from the task file)."""
+
+    table_height: float
+    inside: tuple[tuple[float, float], tuple[float, float]]  # (min, max)
+    outside: tuple[tuple[float, float], tuple[float, float]]
+
+    def area_of(self, x: float, y: float) -> str:
+        for name, (lo, hi) in (("inside", self.inside), ("outside", self.outside)):
+            if lo[0] <= x <= hi[0] and lo[1] <= y <= hi[1]:
+                return name
+        return "none"
+
+
+@dataclass(frozen=True)
+class Sighting:
+    name: str
+    position: tuple[float, float, float]  # the centre of its top, world metres
+    height: float  # its top above the table
+    pixels: int
+    area: str
+    lifted: bool
+    touching: bool = False  # next to the hand
+    partial: bool = False  # only a sliver of it shows (a cube's side under another)
+
+
+@dataclass(frozen=True)
+class ObjectState:
+    sightings: dict[str, Sighting]  # what is seen in this frame
+    positions: dict[str, tuple[float, float, float]]  # last known position of every prop
+    areas: dict[str, str]  # inside / outside / held / none, last known
+    stack: tuple[str, ...]  # bottom to top
+    cup_content: str | None
+    held: str | None
+    hidden: tuple[str, ...]  # props not seen in this frame
+
+
+@dataclass
+class AppearanceModel:
+    props: dict[str, Appearance]
+    contents: dict[str, tuple[float, float, float]]  # cup content -> Y, Cr, Cb of the disc
+    table_colour: tuple[float, float, float]
+    cube_size: float
+
+    def as_dict(self) -> dict:
+        return {"props": {n: a.__dict__ for n, a in self.props.items()}, "contents": self.contents,
+                "table_colour": self.table_colour, "cube_size": self.cube_size}
+
+    def colour_of(self, name: str) -> tuple[float, float, float]:
+        """A prop's main colour (its largest cluster)."""
+        return self.props[name].colours[0][0]
+
+
+def calibrate_appearance(rgb, depth, segmentation, body_ids: dict[str, int], props, intrinsics,
+                         table_height: float, contents: dict[str, tuple] | None = None) -> AppearanceModel:
+    """Learn each prop's look from one labelled frame of the scene at rest (set-up time).
+
+    `props`: (name, stackable, container) for each prop; `contents`: the cup content colours
+    (from `content_colours`), defaulting to the cup's own colour for 'empty'."""
+    gains = grey_world_gains(rgb)
+    ycc = _ycc(apply_gains(rgb, gains))
+    heights = _heights(depth, intrinsics, table_height)
+    table_px = segmentation == body_ids["table"]
+    table_colour = tuple(float(v) for v in np.median(ycc[table_px], axis=0))
+    mpp = _mpp(intrinsics, table_height)
+    out, cube = {}, []
+    for name, stackable, container in props:
+        px = segmentation == body_ids[name]
+        if px.sum() < SEEN_MIN_PIXELS:
+            continue
+        clusters = _colour_clusters(ycc[px])
+        top = float(np.percentile(heights[px], TOP_PERCENTILE))
+        rows, cols = np.nonzero(px)
+        home = intrinsics.unproject([cols.mean() + 0.5], [rows.mean() + 0.5], [float(np.median(depth[px]))])[0]
+        depth_in = 0.0
+        if container:  # how far below the rim the content sits: the middle's height against the rim's
+            col, row = intrinsics.project(home[None])[0]
+            r, c = int(round(row)), int(round(col))
+            depth_in = max(0.0, top - float(np.median(heights[max(0, r - 1):r + 2, max(0, c - 1):c + 2])))
+        out[name] = Appearance(name, clusters, top,
+                               float(px.sum()) * mpp ** 2, stackable, container, tuple(map(float, home)),
+                               depth_in)
+        if stackable:
+            cube.append(top)
+    content_colours = dict(contents or {})
+    cup = next((a for a in out.values() if a.container), None)
+    if cup is not None:
+        content_colours.setdefault("empty", cup.colours[0][0])
+    return AppearanceModel(out, content_colours, table_colour, float(np.median(cube)) if cube else 0.05)
+
+
+def _colour_clusters(colours: np.ndarray, most: int = 3, share: float = 0.1):
+    """A prop's few main colours: k-means in Y, Cr, Cb, keeping clusters of at least `share`
+    of its pixels, each with a tolerance of 2.5 median absolute deviations (clipped)."""
+    data = colours.astype(np.float32)
+    k = int(min(most, max(1, len(data) // 20)))
+    criteria = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 50, 0.5)
+    cv2.setRNGSeed(0)
+    _, labels, _ = cv2.kmeans(data, k, None, criteria, 3, cv2.KMEANS_PP_CENTERS)
+    out = []
+    for j in range(k):
+        members = data[labels.ravel() == j]
+        if len(members) < share * len(data):
+            continue
+        centre = np.median(members, axis=0)
+        mad = np.median(np.abs(members - centre), axis=0)
+        tolerance = np.clip(2.5 * mad, TOLERANCE_FLOOR, TOLERANCE_CAP)
+        out.append((tuple(map(float, centre)), tuple(map(float, tolerance))))
+    return tuple(out)
+
+
+def content_colour(rgb, mask) -> tuple[float, float, float]:
+    """Median Y, Cr, Cb of a masked region, white-balanced by the whole frame."""
+    ycc = _ycc(apply_gains(rgb, grey_world_gains(rgb)))
+    return tuple(float(v) for v in np.median(ycc[mask], axis=0))
+
+
+def _heights(depth, intrinsics, table_height: float) -> np.ndarray:
+    view = np.asarray(intrinsics.view).reshape(4, 4).T
+    camera_z = float(np.linalg.inv(view)[2, 3])
+    return camera_z - np.asarray(depth, float) - table_height  # the camera looks straight down
+
+
+def _mpp(intrinsics, table_height: float) -> float:
+    view = np.asarray(intrinsics.view).reshape(4, 4).T
+    return (float(np.linalg.inv(view)[2, 3]) - table_height) / intrinsics.focal_px
+
+
+@dataclass
+class ObjectLayer:
+    """Stateful: call `update` with each overhead frame, in order."""
+
+    model: AppearanceModel
+    geometry: SceneGeometry
+    positions: dict[str, tuple] = field(default_factory=dict)
+    areas: dict[str, str] = field(default_factory=dict)
+    stack: list[str] = field(default_factory=list)
+    cup_content: str | None = None
+    held: str | None = None
+    grasp_hints: dict[str, str] = field(default_factory=dict)  # gesture -> the prop it holds
+    _was_closed: bool = False
+
+    def update(self, rgb, depth, intrinsics, skin: np.ndarray | None = None,
+               hand_closed: bool | None = None, hand: np.ndarray | None = None,
+               gesture: str | None = None) -> ObjectState:
+        """One frame. `skin`: the hand and forearm's mask (from the skin model), which hides
+        what is under it; `hand`: the hand alone (what can hold things); `hand_closed`: whether
+        the gesture is a grasp (anything but Empty), None when no gesture was read."""
+        rgb = check_rgb(rgb, "overhead frame")
+        ycc = _ycc(apply_gains(rgb, grey_world_gains(rgb)))
+        heights = _heights(depth, intrinsics, self.geometry.table_height)
+        near_hand = None
+        grasping = hand if hand is not None else skin
+        if grasping is not None and grasping.any():
+            reach = max(3, int(round(0.015 / _mpp(intrinsics, self.geometry.table_height))))
+            near_hand = cv2.dilate(grasping.astype(np.uint8), np.ones((reach, reach), np.uint8)).astype(bool)
+        sightings = {}
+        owner = self._assign(ycc, heights, intrinsics, skin)
+        for index, (name, look) in enumerate(self.model.props.items()):
+            seen = self._find(look, owner == index, heights, depth, intrinsics, near_hand)
+            if seen is not None:
+                sightings[name] = seen
+                self.positions[name] = seen.position
+                self.areas[name] = "held" if seen.lifted else seen.area
+        hand_point = None
+        if hand is not None and hand.any():
+            rows, cols = np.nonzero(hand)
+            hand_point = tuple(float(v) for v in intrinsics.unproject(
+                [cols.mean() + 0.5], [rows.mean() + 0.5], [float(np.median(depth[rows, cols]))])[0])
+        self._update_held(sightings, hand_point, hand_closed, gesture)
+        self._update_stack(sightings, skin, intrinsics)
+        self._update_content(sightings, ycc, heights, intrinsics)
+        if self.held is not None:
+            self.areas[self.held] = "held"
+        hidden = tuple(n for n in self.model.props if n not in sightings)
+        return ObjectState(sightings, dict(self.positions), dict(self.areas), tuple(self.stack),
+                           self.cup_content, self.held, hidden)
+
+    # ------------------------------------------------------------------ the hand
+
+    def _update_held(self, sightings, hand_point, hand_closed, gesture) -> None:
+        """Take: the moment the hand closes, the prop it closed on (one just hidden under it,
+        or one against it; the gesture narrows it down, Table 1: Spoon holds the spoon). Only
+        a closing hand takes things here (no robot or bear in a human's task moves a prop).
+        Carry: a held prop is where the hand is. Let go: the hand opening."""
+        closing = bool(hand_closed) and not self._was_closed
+        if hand_closed is not None:
+            self._was_closed = hand_closed
+        if self.held is not None:
+            if hand_point is not None:
+                self.positions[self.held] = hand_point
+            if hand_closed is False:
+                released, self.held = self.held, None
+                self._put_down(released)
+            return
+        if closing and hand_point is not None:
+            hinted = self.grasp_hints.get(gesture)
+            candidates = [hinted] if hinted in self.model.props else list(self.model.props)
+            near = []
+            for name in candidates:
+                seen = sightings.get(name)
+                if seen is not None and not seen.touching and name != hinted:
+                    continue  # in plain view and apart from the hand: not taken
+                where = seen.position if seen is not None else self.positions.get(name)
+                if where is None:
+                    if name == hinted:
+                        near.append((0.0, name))  # never seen (table-coloured), but the gesture says so
+                    continue
+                distance = float(np.hypot(where[0] - hand_point[0], where[1] - hand_point[1]))
+                if distance < (HINTED_REACH if name == hinted else GRASP_REACH):
+                    near.append((distance, name))
+            if near:
+                self.held = min(near)[1]
+        if self.held is not None and self.held in self.stack:
+            self.stack.remove(self.held)
+
+    def _put_down(self, name: str) -> None:
+        """Where a released prop now is: on the stack if it was brought down over it."""
+        position = self.positions.get(name)
+        if position is None:
+            return
+        self.areas[name] = self.geometry.area_of(position[0], position[1])
+        look = self.model.props[name]
+        if look.stackable and self.areas[name] == "inside":
+            base = self.positions.get(self.stack[0]) if self.stack else None
+            over = base is None or np.hypot(position[0] - base[0], position[1] - base[1]) < 2 * self.model.cube_size
+            if over and name not in self.stack:
+                self.stack.append(name)
+
+    # ------------------------------------------------------------------ finding props
+
+    def _assign(self, ycc, heights, intrinsics, skin) -> np.ndarray:
+        """Each pixel's prop (index into the model's props, -1 for none): the one whose colour
+        is nearest (in units of its tolerance), among those whose pixels could be there: standing
+        out of the table by at least half the prop's height (colour alone confuses a white cup
+        and a grey pot with the table and the robot) and near where the prop was last seen."""
+        best = np.full(ycc.shape[:2], np.inf, np.float32)
+        owner = np.full(ycc.shape[:2], -1, np.int32)
+        for index, look in enumerate(self.model.props.values()):
+            window = self._window(look, intrinsics)
+            if window is None:
+                continue
+            r0, r1, c0, c1 = window
+            patch = ycc[r0:r1, c0:c1]
+            distance = np.min([(np.abs(patch - np.asarray(centre, np.float32)) / np.asarray(tol, np.float32)).max(axis=2)
+                               for centre, tol in look.colours], axis=0)
+            h = heights[r0:r1, c0:c1]
+            distance[(h <= max(0.004, 0.5 * look.rest_height)) | (h >= self._highest(look))] = np.inf
+            better = (distance <= 1.0) & (distance < best[r0:r1, c0:c1])
+            best[r0:r1, c0:c1][better] = distance[better]
+            owner[r0:r1, c0:c1][better] = index
+        if skin is not None:
+            owner[skin] = -1
+        return owner
+
+    def _find(self, look: Appearance, match, heights, depth, intrinsics, near_hand) -> Sighting | None:
+        count, labels, stats, _ = cv2.connectedComponentsWithStats(match.astype(np.uint8), connectivity=8)
+        if count <= 1:
+            return None
+        mpp = _mpp(intrinsics, self.geometry.table_height)
+        best = 1 + int(np.argmax(stats[1:, cv2.CC_STAT_AREA]))
+        pixels = int(stats[best, cv2.CC_STAT_AREA])
+        if pixels < max(SEEN_MIN_PIXELS, 0.12 * look.area_m2 / mpp ** 2):
+            return None
+        rows, cols = np.nonzero(labels == best)
+        top = float(np.percentile(heights[rows, cols], TOP_PERCENTILE))
+        point = intrinsics.unproject([cols.mean() + 0.5], [rows.mean() + 0.5],
+                                     [float(np.median(depth[rows, cols]))])[0]
+        touching = near_hand is not None and bool(near_hand[rows, cols].any())
+        if look.stackable:
+            # a cube on a stack stands at a whole number of cube heights; one carried is off-level
+            level = top / self.model.cube_size
+            lifted = abs(level - round(level)) > 0.25
+        else:
+            lifted = top > look.rest_height + LIFTED
+        partial = pixels < 0.4 * look.area_m2 / mpp ** 2
+        return Sighting(look.name, tuple(float(v) for v in point), top, pixels,
+                        self.geometry.area_of(point[0], point[1]), lifted and not partial, touching, partial)
+
+    def _highest(self, look: Appearance) -> float:
+        """How high the prop's pixels may be: anywhere a hand takes it if it is the one held;
+        on a stack, a few cubes up; otherwise about where it stands (so a lifted pot's steel
+        is not taken for the cup it pours into)."""
+        if look.name == self.held:
+            return look.rest_height + HIGHEST
+        if look.stackable:
+            return look.rest_height + self.model.cube_size * (len(self.model.props) + 0.5)
+        return look.rest_height + 0.02
+
+    def _window(self, look: Appearance, intrinsics):
+        """Rows and columns within SEARCH of where the prop was last seen (or learnt)."""
+        last = np.array(self.positions.get(look.name, look.home))
+        corners = np.array([last + [dx, dy, 0.0] for dx in (-SEARCH, SEARCH) for dy in (-SEARCH, SEARCH)])
+        px = intrinsics.project(corners)
+        c0, r0 = np.maximum(np.floor(px.min(axis=0)).astype(int), 0)
+        c1, r1 = np.ceil(px.max(axis=0)).astype(int)
+        r1, c1 = min(r1, intrinsics.height), min(c1, intrinsics.width)
+        return (r0, r1, c0, c1) if r1 > r0 and c1 > c0 else None
+
+    # ------------------------------------------------------------------ the stack
+
+    def _update_stack(self, sightings, skin, intrinsics) -> None:
+        """Read the stack from the cubes resting inside; hold it while a hand hides it."""
+        size = self.model.cube_size
+        cubes = {n: s for n, s in sightings.items() if self.model.props[n].stackable and not s.partial}
+        resting = {n: s for n, s in cubes.items() if s.area == "inside" and not s.lifted and n != self.held}
+        elsewhere = {n for n, s in cubes.items() if s.area != "inside" or s.lifted or n == self.held}
+        if self.stack and skin is not None and self._stack_hidden(skin, intrinsics) \
+                and not (resting and max(resting.values(), key=lambda c: c.height).height
+                         >= size * (len(self.stack) - 0.25)):
+            return  # the hand is over the stack and shows nothing new: keep what we knew
+        if not resting:
+            self.stack = []
+            return
+        top_name, top = max(resting.items(), key=lambda kv: kv[1].height)
+        level = max(1, int(round(top.height / size)))
+        below = [c for c in self.stack if c != top_name and c not in elsewhere][:level - 1]
+        if len(below) < level - 1:  # cubes hidden under the top: the ones not seen anywhere
+            unseen = [n for n, a in self.model.props.items()
+                      if a.stackable and n not in cubes and n not in below and n != top_name]
+            below += unseen[:level - 1 - len(below)]
+        self.stack = below + [top_name]
+
+    def _stack_hidden(self, skin, intrinsics) -> bool:
+        """Whether the hand covers where the stack was last seen."""
+        bottom = self.positions.get(self.stack[0]) if self.stack else None
+        if bottom is None:
+            return False
+        col, row = intrinsics.project(np.array(bottom))[0]
+        r, c = int(round(row)), int(round(col))
+        half = max(2, int(round(0.035 / _mpp(intrinsics, self.geometry.table_height))))
+        h, w = skin.shape
+        return bool(skin[max(0, r - half):min(h, r + half + 1), max(0, c - half):min(w, c + half + 1)].any())
+
+    # ------------------------------------------------------------------ the cup
+
+    def _update_content(self, sightings, ycc, heights, intrinsics) -> None:
+        """The content's colour at the content's depth in the cup's mouth (so a spoon or a
+        spout over the cup is not read as content); kept while the mouth is hidden."""
+        cup = next((s for n, s in sightings.items() if self.model.props[n].container), None)
+        if cup is None or not self.model.contents or cup.lifted:
+            return
+        look = self.model.props[cup.name]
+        surface = cup.height - look.content_depth
+        col, row = intrinsics.project(np.array(cup.position))[0]
+        mpp = _mpp(intrinsics, self.geometry.table_height)
+        radius = max(1.5, 0.022 / mpp)
+        r0, r1 = max(0, int(row - radius)), min(ycc.shape[0], int(row + radius) + 2)
+        c0, c1 = max(0, int(col - radius)), min(ycc.shape[1], int(col + radius) + 2)
+        rows, cols = np.mgrid[r0:r1, c0:c1]
+        disc = (rows - row) ** 2 + (cols - col) ** 2 <= radius ** 2
+        disc &= np.abs(heights[r0:r1, c0:c1] - surface) < 0.012
+        names = list(self.model.contents)
+        prototypes = np.array([self.model.contents[n] for n in names], np.float32)
+        pixels = ycc[r0:r1, c0:c1][disc]
+        if not len(pixels):
+            return
+        distance = np.abs(pixels[:, None, :] - prototypes[None]).max(axis=2)
+        nearest = distance.argmin(axis=1)
+        ok = distance[np.arange(len(pixels)), nearest] < 18.0
+        if ok.sum() < SEEN_MIN_PIXELS:
+            return  # hidden (a spout, a spoon or a hand over it): keep the last reading
+        votes = np.bincount(nearest[ok], minlength=len(names))
+        self.cup_content = names[int(votes.argmax())]

@@ -1,0 +1,231 @@
+"""Labelled hand frames rendered from the scene, for training and evaluating the gesture CNNs.
+
+Each sample puts the simulated right hand somewhere over the table in one of the five
+gestures (with finger jitter), holding the prop that goes with it (IRL paper, Table 1: the
+cup for Hold and Grip, the pot for GripTrans, the spoon for Spoon, nothing for Empty), at a
+random place, heading and tilt, under a random light, with camera noise. A quarter of the
+samples are transitive: the fingers part-way between two gestures that follow each other in
+the tasks, labelled with the closer one (the paper: "assigned to the gesture type in the
+closest preceding or successive frame").
+
+The frame then goes through the perception pipeline exactly as at run time: skin in the
+overhead frame, the working hand found, its close-up read out of the high-resolution sensor,
+skin again, pose calibration, the 50 x 50 crop. The grips (how each prop sits in the hand)
+come from the simulated human really grasping each prop once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+import pybullet as p
+
+from testbed.perception.calibration import calibrate
+from testbed.perception.gesture_cnn import GESTURES
+from testbed.perception.hands import table_region, window_for, working_hand
+from testbed.perception.images import grey_world_gains
+from testbed.perception.skin import SkinModel, skin_samples
+from testbed.sim.camera import Light
+from testbed.sim.gestures import gesture_vector
+from testbed.sim.hand import DRIVE_JOINTS, YAW_FORWARD
+from testbed.sim.gestures import HAND_JOINTS
+from testbed.sim.poses import compose
+from testbed.sim.world import World
+from testbed.tasks.loader import load_task
+
+HOLDS = {"Empty": None, "Hold": "cup", "Grip": "cup", "GripTrans": "pot", "Spoon": "spoon"}
+#: Gestures that follow each other in the tasks: where transitive frames come from.
+TRANSITIONS = (("Empty", "Hold"), ("Hold", "Grip"), ("Grip", "Empty"), ("Empty", "GripTrans"),
+               ("GripTrans", "Empty"), ("Empty", "Spoon"), ("Spoon", "Empty"))
+SENSOR = 512  # the overhead sensor's side in pixels for close-ups (see tools/bench/bench_perception.py)
+TRANSITIVE_SHARE = 0.25
+NOISE_SIGMA = 2.5  # camera noise, grey levels
+
+
+@dataclass(frozen=True)
+class Sample:
+    crop: np.ndarray | None  # 50 x 50 in 0..1, None if the pipeline found no hand
+    label: int
+    gesture: str
+    transitive: bool
+
+
+def random_light(rng: np.random.Generator) -> Light:
+    """Light from anywhere above, dimmer or brighter and tinted, but not overexposed (a
+    camera's exposure control keeps the brightest surface, ambient plus diffuse, under 1.1)."""
+    direction = (float(rng.uniform(-0.6, 0.6)), float(rng.uniform(-0.6, 0.6)), 1.0)
+    ambient = float(rng.uniform(0.35, 0.6))
+    diffuse = float(min(rng.uniform(0.3, 0.55), 1.1 - ambient))
+    return Light(direction=direction, ambient=ambient, diffuse=diffuse,
+                 tint=tuple(float(v) for v in rng.uniform(0.85, 1.1, 3)))
+
+
+class GestureFrames:
+    """A scene to render labelled hand frames from; `samples(n, seed)` is deterministic."""
+
+    def __init__(self, sensor: int = SENSOR, overview: int = 256, skin: SkinModel | None = None):
+        task = load_task("coffee_making")
+        task = replace(task, camera=replace(task.camera, width=overview, height=overview))
+        self.sensor = sensor
+        self.world = World.build(task, seed=0)
+        self.grips = self._record_grips()
+        self.skin = skin or fit_skin(self.world)
+        cam = self.world.camera
+        self.overview_mpp = cam.spec.distance / cam.intrinsics.focal_px
+        self.sensor_focal = cam.intrinsics.focal_px * sensor / overview
+        self.window_mpp = cam.spec.distance / self.sensor_focal
+        self.hand = self.world.human.hand
+        self.homes = dict(self.world.homes)
+        table = self.world.task.table
+        self.region = table_region(cam.intrinsics, table.height, (table.size[0] / 2, table.size[1] / 2))
+
+    def close(self) -> None:
+        self.world.close()
+
+    def _record_grips(self):
+        """Where each prop sits in the palm when the simulated human really holds it."""
+        grips = {}
+        for prop in ("cup", "pot", "spoon"):
+            self.world.perform(f"grasp {prop}")
+            grips[prop] = self.world.human.hand._grip
+            self.world.perform(f"place {prop}")
+        return grips
+
+    # ------------------------------------------------------------------ one sample
+
+    def _pose(self, gesture: str, rng: np.random.Generator) -> np.ndarray:
+        table = self.world.task.table.height
+        x, y = rng.uniform(-0.45, 0.35), rng.uniform(-0.32, 0.15)
+        z = table + rng.uniform(0.10, 0.24) + (0.10 if HOLDS[gesture] else 0.0)
+        yaw = YAW_FORWARD + rng.uniform(-0.6, 0.6)
+        pitch, roll = rng.uniform(-0.15, 0.15), rng.uniform(-0.2, 0.2)
+        tilt = rng.random() < 0.2
+        if tilt and gesture == "GripTrans":
+            pitch = rng.uniform(0.4, 1.3)  # pouring
+        if tilt and gesture == "Spoon":
+            roll = -rng.uniform(0.8, 1.7)  # turning the spoon over
+        return np.array([x, y, z, yaw, pitch, roll])
+
+    def _place(self, drive: np.ndarray, fingers: np.ndarray, holding: str | None) -> None:
+        body = self.hand.body
+        for name, value in zip(DRIVE_JOINTS + HAND_JOINTS, np.concatenate([drive, fingers])):
+            p.resetJointState(body.uid, body.joint_index(name), float(value), physicsClientId=body.client)
+        for name, home in self.homes.items():
+            prop = self.world.props[name]
+            pose = compose(self.hand.palm(), self.grips[name]) if name == holding else home
+            p.resetBasePositionAndOrientation(prop.uid, pose.position, pose.orientation,
+                                              physicsClientId=prop.client)
+
+    def sample(self, rng: np.random.Generator) -> Sample:
+        gesture = GESTURES[rng.integers(len(GESTURES))]
+        transitive = rng.random() < TRANSITIVE_SHARE
+        fingers = gesture_vector(gesture, 0.08, rng)
+        if transitive:
+            pairs = [t for t in TRANSITIONS if gesture in t]
+            a, b = pairs[rng.integers(len(pairs))]
+            other = b if a == gesture else a
+            s = rng.uniform(0.0, 0.49)  # the labelled gesture stays the closer one
+            fingers = (1 - s) * fingers + s * gesture_vector(other, 0.08, rng)
+        holding = HOLDS[gesture]
+        self._place(self._pose(gesture, rng), fingers, holding)
+        self.world.camera.light = random_light(rng)
+        crop = self.crop_from_scene(rng)
+        return Sample(crop, GESTURES.index(gesture), gesture, transitive)
+
+    def crop_from_scene(self, rng: np.random.Generator | None = None) -> np.ndarray | None:
+        """The run-time pipeline on the scene as it is: overview, hand, close-up, crop."""
+        world = self.world
+        overview = world.render()
+        seen = _noisy(overview.rgb, rng)
+        gains = grey_world_gains(seen)
+        fix = working_hand(self.skin.segment(seen, self.overview_mpp, gains, self.region), self.overview_mpp)
+        if fix is None:
+            return None
+        centre, size = window_for(fix, (overview.rgb.shape[1], overview.rgb.shape[0]),
+                                  (self.sensor, self.sensor), self.sensor_focal, world.camera.spec.distance)
+        close = world.camera.render_window(world.time, centre, size, (self.sensor, self.sensor))
+        middle = (close.rgb.shape[1] / 2, close.rgb.shape[0] / 2)
+        near = working_hand(self.skin.segment(_noisy(close.rgb, rng), self.window_mpp, gains), self.window_mpp, middle)
+        if near is None:
+            return None
+        crop, _ = calibrate(near.mask, self.window_mpp)
+        return crop
+
+    def samples(self, n: int, seed: int, progress=None) -> list[Sample]:
+        rng = np.random.default_rng(seed)
+        out = []
+        for _ in range(n):
+            out.append(self.sample(rng))
+            if progress is not None:
+                progress(1)
+        return out
+
+
+def _noisy(rgb: np.ndarray, rng: np.random.Generator | None) -> np.ndarray:
+    if rng is None:
+        return rgb
+    noise = rng.normal(0.0, NOISE_SIGMA, rgb.shape)
+    return np.clip(rgb + noise, 0, 255).astype(np.uint8)
+
+
+def fit_skin(world: World, frames: int = 6, seed: int = 0) -> SkinModel:
+    """Fit the skin model on frames of one light setting (the default), the hands' pixels
+    picked by the segmentation buffer: ground truth is used to train, never to run."""
+    rng = np.random.default_rng(seed)
+    world.camera.light = Light()
+    samples = []
+    hand = world.human.hand
+    for k in range(frames):
+        drive = np.array([rng.uniform(-0.4, 0.3), rng.uniform(-0.3, 0.1), world.task.table.height + 0.15,
+                          YAW_FORWARD + rng.uniform(-0.5, 0.5), 0.0, 0.0])
+        fingers = gesture_vector(GESTURES[k % len(GESTURES)])
+        body = hand.body
+        for name, value in zip(DRIVE_JOINTS + HAND_JOINTS, np.concatenate([drive, fingers])):
+            p.resetJointState(body.uid, body.joint_index(name), float(value), physicsClientId=body.client)
+        frame = world.render()
+        truth = np.isin(frame.segmentation, [uid for name, uid in frame.body_ids.items() if name.startswith("hand_")])
+        samples.append(skin_samples(frame.rgb, truth, limit=4000, rng=rng))
+    return SkinModel.fit(np.concatenate(samples), seed=seed)
+
+
+# ---------------------------------------------------------------------------- in parallel
+
+CHUNK = 100  # samples per chunk: the unit of seeding, so any number of workers gives the same set
+
+
+def _chunk(args) -> list[Sample]:
+    seed, index, size, sensor = args
+    frames = _worker_frames(sensor)
+    rng = np.random.default_rng(np.random.SeedSequence([seed, index]))
+    return [frames.sample(rng) for _ in range(size)]
+
+
+_FRAMES: dict[int, GestureFrames] = {}
+
+
+def _worker_frames(sensor: int) -> GestureFrames:
+    if sensor not in _FRAMES:
+        _FRAMES[sensor] = GestureFrames(sensor=sensor)
+    return _FRAMES[sensor]
+
+
+def render_samples(n: int, seed: int, workers: int = 1, sensor: int = SENSOR, progress=None) -> list[Sample]:
+    """`n` labelled samples from `seed`, rendered by `workers` processes; the same set
+    whatever the number of workers (each chunk of CHUNK samples has its own seed)."""
+    jobs = [(seed, i, min(CHUNK, n - i * CHUNK), sensor) for i in range((n + CHUNK - 1) // CHUNK)]
+    out: list[Sample] = []
+    if workers <= 1:
+        for job in jobs:
+            out += _chunk(job)
+            if progress:
+                progress(job[2])
+        return out
+    import multiprocessing as mp
+
+    with mp.get_context("spawn").Pool(workers) as pool:
+        for job, chunk in zip(jobs, pool.imap(_chunk, jobs)):
+            out += chunk
+            if progress:
+                progress(job[2])
+    return out

@@ -1,0 +1,52 @@
+"""Pose calibration: a hand blob turned anywhere comes back to the neutral pose (fingers up)."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import pytest
+
+from testbed.errors import BadInput
+from testbed.perception.calibration import SIZE, before_after, calibrate, hand_pose
+
+MPP = 0.003  # metres per pixel
+
+
+def _hand_blob(angle_deg: float, size: int = 240) -> np.ndarray:
+    """A forearm (narrow) ending in a hand (wide, with a thumb), pointing up, then turned."""
+    img = np.zeros((size, size), np.uint8)
+    cx = size // 2
+    cv2.rectangle(img, (cx - 10, 120), (cx + 10, 230), 1, -1)  # forearm, 6 cm wide
+    cv2.rectangle(img, (cx - 14, 60), (cx + 14, 122), 1, -1)  # palm and fingers, 8.4 cm
+    cv2.rectangle(img, (cx + 14, 95), (cx + 30, 105), 1, -1)  # thumb
+    turn = cv2.getRotationMatrix2D((cx, 120), -angle_deg, 1.0)
+    return cv2.warpAffine(img, turn, (size, size), flags=cv2.INTER_NEAREST).astype(bool)
+
+
+@pytest.mark.parametrize("angle", [0, 35, 90, 160, -120, -45])
+def test_a_turned_hand_comes_back_to_neutral(angle):
+    neutral, _ = calibrate(_hand_blob(0), MPP)
+    crop, pose = calibrate(_hand_blob(angle), MPP)
+    assert crop.shape == (SIZE, SIZE)
+    assert abs(((pose.angle_deg - angle) + 180) % 360 - 180) < 4  # the axis found within a few degrees
+    overlap = np.minimum(crop, neutral).sum() / np.maximum(crop, neutral).sum()
+    assert overlap > 0.8, angle
+    # fingers up: the wide hand in the top third, the narrow forearm in the bottom third
+    widths = (crop > 0.5).sum(axis=1)
+    assert widths[: SIZE // 3].max() > widths[-5:].max()
+
+
+def test_the_wider_end_is_the_hand_whichever_way_the_axis_points():
+    pose = hand_pose(_hand_blob(180))
+    assert pose.axis[1] > 0.9  # pointing down the image: the fingers are at the bottom now
+    assert pose.tip[1] > 150
+
+
+def test_fig5_before_after_pair():
+    pair = before_after(np.zeros((240, 240, 3), np.uint8), _hand_blob(60), MPP)
+    assert pair.ndim == 3 and pair.shape[1] > 240 + SIZE
+
+
+def test_an_empty_mask_is_a_clear_error():
+    with pytest.raises(BadInput, match="a hand in it"):
+        hand_pose(np.zeros((50, 50), bool))

@@ -1,0 +1,65 @@
+"""`testbed gestures eval` and `classify`: the whole pipeline from rendered frames; bad input
+is a clear error with exit 2."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+
+from testbed.perception.gesture_cnn import GESTURES
+
+
+def _testbed(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "testbed.cli", *args], capture_output=True, text=True)
+
+
+def test_eval_reports_both_networks_on_fresh_frames():
+    result = _testbed("gestures", "eval", "--n", "12", "--seed", "7", "--workers", "1", "--json")
+    assert result.returncode == 0, result.stderr
+    doc = json.loads(result.stdout)
+    assert {"accuracy", "baseline_accuracy", "per_class", "confusion", "n", "seed"} <= set(doc)
+    assert doc["n"] == 12 and doc["seed"] == 7
+    assert 0.0 <= doc["accuracy"] <= 1.0 and set(doc["per_class"]) == set(GESTURES)
+    assert np.array(doc["confusion"]).sum() + doc["missing"] == 12
+
+
+def test_eval_refuses_a_training_seed():
+    result = _testbed("gestures", "eval", "--n", "5", "--seed", "1000", "--json")
+    assert result.returncode == 2 and "not trained or checked on" in result.stderr
+
+
+def test_classify_one_close_up(tmp_path):
+    import cv2
+
+    from testbed.sim.world import World
+
+    with World.build("coffee_making", seed=0) as world:
+        world.perform("grasp pot")
+        palm = np.array(world.human.hand.palm().position)
+        frame = world.render()
+        col, row = frame.intrinsics.project(palm)[0]
+        close = world.camera.render_window(0, (col * 2, row * 2), (116, 116), (512, 512))
+    path = tmp_path / "hand.png"
+    cv2.imwrite(str(path), close.rgb[:, :, ::-1])
+    result = _testbed("gestures", "classify", str(path), "--json")
+    assert result.returncode == 0, result.stderr
+    doc = json.loads(result.stdout)
+    assert doc["gesture"] in GESTURES and 0 < doc["confidence"] <= 1
+
+
+def test_classify_rejects_what_is_not_an_image(tmp_path):
+    bad = tmp_path / "broken.png"
+    bad.write_bytes(b"\x89PNG but not really")
+    result = _testbed("gestures", "classify", str(bad))
+    assert result.returncode == 2 and "broken.png" in result.stderr and "Traceback" not in result.stderr
+    blank = tmp_path / "blank.png"
+    import cv2
+
+    cv2.imwrite(str(blank), np.full((80, 80, 3), 128, np.uint8))
+    result = _testbed("gestures", "classify", str(blank))
+    assert result.returncode == 2 and "no hand" in result.stderr
+    result = _testbed("gestures", "classify", str(tmp_path / "missing.png"))
+    assert result.returncode == 2 and "no such file" in result.stderr

@@ -1,0 +1,70 @@
+"""The gesture CNNs (IRL paper, section 3.1): the modified network's eight fixed C2 masks are the
+ones the paper names and stay fixed in training; the 108-vector; the committed weights."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from testbed.perception import gesture_cnn
+from testbed.perception.gesture_cnn import FIXED_MASKS, GESTURES, GestureCNN, predict
+from testbed.perception.weights_store import META, WEIGHTS, load_models
+
+
+def test_c2_holds_the_eight_masks_the_paper_names():
+    assert list(FIXED_MASKS) == ["sharpen", "edge", "horizontal edge", "vertical edge", "horizontal gradient",
+                                 "vertical gradient", "horizontal Sobel", "vertical Sobel"]
+    masks = {k: np.array(v) for k, v in FIXED_MASKS.items()}
+    assert masks["sharpen"].sum() == 1 and masks["edge"].sum() == 0
+    assert np.array_equal(masks["vertical Sobel"], masks["horizontal Sobel"].T)
+    assert np.array_equal(masks["vertical edge"], masks["horizontal edge"].T)
+    model = GestureCNN(fixed_c2=True)
+    assert torch.equal(model.c2_filters()[:, 0], torch.tensor(np.array(list(masks.values())), dtype=torch.float32))
+    assert "c2_weight" not in dict(model.named_parameters())
+
+
+def test_layer_sizes_give_the_108_vector():
+    for fixed in (True, False):
+        model = GestureCNN(fixed_c2=fixed)
+        assert model.features(torch.zeros(2, 1, 50, 50)).shape == (2, 108)
+        assert model(torch.zeros(2, 1, 50, 50)).shape == (2, len(GESTURES))
+
+
+def test_fixed_masks_stay_fixed_and_learned_ones_learn():
+    torch.manual_seed(0)
+    x, y = torch.rand(16, 1, 50, 50), torch.randint(0, len(GESTURES), (16,))
+    for fixed in (True, False):
+        model = GestureCNN(fixed_c2=fixed)
+        before = model.c2_filters().detach().clone()
+        optimiser = torch.optim.SGD(model.parameters(), lr=0.5)
+        for _ in range(3):
+            optimiser.zero_grad()
+            torch.nn.functional.cross_entropy(model(x), y).backward()
+            optimiser.step()
+        changed = not torch.equal(before, model.c2_filters())
+        assert changed is (not fixed)
+
+
+def test_committed_weights_give_the_committed_accuracy_on_the_fixed_set():
+    models, skin, meta = load_models(WEIGHTS)
+    check = np.load(WEIGHTS / "check_set.npz")
+    recorded = json.loads((WEIGHTS / META).read_text())["check_set_accuracy"]
+    for name in ("modified", "traditional"):
+        predicted, confidence = predict(models[name], check["crops"])
+        accuracy = float(np.mean(predicted == check["labels"]))
+        assert accuracy == pytest.approx(recorded[name], abs=1e-9), name
+        assert accuracy > 0.9 and confidence.min() > 0.0
+    assert meta["command"].startswith("testbed gestures train")
+
+
+def test_bad_weights_and_crops_are_clear_errors(tmp_path):
+    from testbed.errors import BadInput
+
+    (tmp_path / "w.pt").write_bytes(b"not torch")
+    with pytest.raises(BadInput, match="w.pt"):
+        gesture_cnn.load(tmp_path / "w.pt")
+    with pytest.raises(BadInput, match="50 x 50"):
+        gesture_cnn.to_batch(np.zeros((3, 40, 40)))
