@@ -6,6 +6,10 @@ Sub-verbs (each prints a human summary, or exactly one JSON object with --json):
         replay human actions on a fresh HBKN (Fig. 3(a)); print utilities, TPs, CBKL, status
     testbed hbkn recognize --templates T.npz --queries Q.npz
         DTW arm-behaviour recognition of each query against the templates
+    testbed hbkn scenario FILE [--store DIR]
+        play a bear scenario (tasks/bear_play/scenarios/) in the real scene: the simulated
+        human performs the behaviours and feedback, the bear perceives, learns and acts; exit 0
+        when every expectation held, 1 when one did not, 2 for a bad file
 
 A sub-verb is one `_add_<name>(subparsers)` function registering its parser and handler;
 add the function to `SUBVERBS` to add a sub-verb.
@@ -221,4 +225,47 @@ def _recognize(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-SUBVERBS: list[Callable] = [_add_replay, _add_recognize]
+# --------------------------------------------------------------------------------------------
+# scenario
+# --------------------------------------------------------------------------------------------
+def _add_scenario(sub) -> None:
+    p = sub.add_parser("scenario", help="play a bear scenario in the scene (attention, DTW, HBKN, the bear acting)")
+    p.add_argument("file", type=Path, help="a bear scenario, e.g. tasks/bear_play/scenarios/experiment2_ball.yaml")
+    p.add_argument("--store", type=Path, default=None,
+                   help="folder of learned HBKNs to load and save (default: a fresh temporary one); "
+                        "the scenario's `learned` entries fill in what it lacks")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(func=_scenario)
+
+
+def _scenario(args: argparse.Namespace) -> int:
+    from testbed.app.bear_agent import run_bear_scenario
+    from testbed.errors import EXIT_CHECK_FAILED
+    from testbed.tasks.bear_scenario import load_bear_scenario
+
+    scenario = load_bear_scenario(args.file)
+    if args.store is not None and args.store.exists() and not args.store.is_dir():
+        raise BadInput("--store", Problem("", "a folder (created if missing)", f"{args.store} is a file"))
+    results = run_bear_scenario(scenario, store=args.store)
+    ok = all(r.ok for r in results)
+    document = {"scenario": scenario.name, "file": scenario.path, "participant": scenario.participant,
+                "seed": scenario.seed, "ok": ok, "trials": [r.to_dict() for r in results]}
+    lines = [f"scenario {scenario.name} (participant {scenario.participant}, seed {scenario.seed})"]
+    for r in results:
+        d = r.to_dict()
+        lines.append(f"  {r.name}: objects {', '.join(r.objects)}; human {', '.join(r.steps)}")
+        lines.append(f"    recognised   {', '.join(d['recognised']) or '-'}")
+        lines.append("    bear         " + (", ".join(
+            f"{a['behaviour']}{' ' + a['object'] if a['object'] else ''} ({a['kind']})" for a in r.bear) or "-"))
+        lines.append(f"    inferred     {r.intention or '-'} the {r.object or '-'}"
+                     f"{' (confirmed by HI)' if r.confirmed else ''}; status {r.status}")
+        moved = ", ".join(f"{o} {m:.2f} m" for o, m in r.displaced.items())
+        lines.append(f"    moved        {moved}")
+        for m in r.mismatches:
+            lines.append(f"    MISMATCH     {m}")
+    lines.append("all expectations met" if ok else "some expectations were not met")
+    _emit(args, document, lines)
+    return EXIT_OK if ok else EXIT_CHECK_FAILED
+
+
+SUBVERBS: list[Callable] = [_add_replay, _add_recognize, _add_scenario]

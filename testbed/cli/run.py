@@ -7,7 +7,7 @@ from __future__ import annotations
 import argparse
 
 from testbed.app.loop import App
-from testbed.cli._serve import add_server_options, serve
+from testbed.cli._serve import add_server_options, perception_for, serve
 from testbed.paths import tasks_dir
 from testbed.tasks.scenario import load_scenario
 from testbed.viewer.server import Viewer
@@ -26,7 +26,15 @@ def run(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario or tasks_dir() / DEMO)
     viewer = Viewer(host=args.host, port=args.port, read_only=args.read_only)
     try:
-        app = App(scenario.task.name, seed=scenario.seed, viewer=viewer, scenario=scenario, replay=True)
+        # --- the teddy bear (HBKN intention reading): its agent in the loop, its panel in the viewer
+        from testbed.app.bear_agent import BearAgent
+        from testbed.viewer.hbkn_panel import HBKNPanel
+
+        viewer.add_panel(HBKNPanel(viewer))
+        agents = perception_for(viewer) + [BearAgent()]
+        # ---
+        app = App(scenario.task.name, seed=scenario.seed, viewer=viewer, scenario=scenario, replay=True,
+                  agents=agents)
     except BaseException:
         viewer.close()
         raise

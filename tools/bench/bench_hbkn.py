@@ -7,6 +7,11 @@ Prints one JSON object:
   behaviour, length 100, 3-D; queries 80-120 long) with our numpy DTW and with dtaidistance's
   C `distance_fast`, measured in the same run on the same data; their ratio; the largest
   disagreement of the distances; and both accuracies;
+- dtw_bear: the recogniser the bear uses, on the committed seeded human recordings
+  (testbed/hbkn/data/human_behaviours.npz, cut at pauses): per behaviour, the features of the
+  tracked hands and objects plus DTW against the bear's 20 recorded templates (10-D
+  features), with our numpy DTW and with dtaidistance in the same run; their agreement and
+  both accuracies;
 - hbkn: time of one Fig. 3(a) step (Algorithm 1 + Algorithm 2 + Algorithms 3/4) and of one
   Algorithm 5 call on two learned HBKNs;
 - machine: where it ran (timings only compare within one run / one machine).
@@ -73,6 +78,45 @@ def bench_dtw(n_queries: int, repeats: int, seed: int) -> dict:
     return out
 
 
+def bench_bear_dtw(repeats: int) -> dict:
+    import importlib.util
+
+    from testbed.hbkn.segment import find_segments
+    from testbed.hbkn.templates import DATA_DIR, BehaviourRecognizer, human_features
+
+    tool = Path(__file__).resolve().parents[1] / "record_human_behaviours.py"
+    spec = importlib.util.spec_from_file_location("record_human_behaviours", tool)
+    recorder = importlib.util.module_from_spec(spec)
+    sys.modules["record_human_behaviours"] = recorder
+    spec.loader.exec_module(recorder)
+    recordings = recorder.load(DATA_DIR / "human_behaviours.npz")
+    queries = []
+    for rec in recordings:
+        cuts, _ = find_segments(rec.hands)
+        s, e = rec.truth
+        cut = max(cuts, key=lambda c: min(c.stop, e) - max(c.start, s))
+        objects = [rec.objects[cut.start:cut.stop, 3 * j: 3 * j + 3] for j in range(rec.objects.shape[1] // 3)]
+        queries.append((rec.label, rec.hands[cut.start:cut.stop], objects))
+    out: dict = {"queries": len(queries), "query_lengths": [min(len(q[1]) for q in queries), max(len(q[1]) for q in queries)]}
+    feats = [human_features(h, o) for _, h, o in queries]
+    out["features_us_per_behaviour"] = round(best_of(repeats, lambda: [human_features(h, o) for _, h, o in queries])
+                                             / len(queries) * 1e6, 1)
+    backends = ["numpy"] + (["dtaidistance"] if dtaidistance_available() else [])
+    distances = {}
+    for backend in backends:
+        rec = BehaviourRecognizer(backend=backend)
+        out["templates"], out["feature_dims"] = len(rec.recorded), int(feats[0].shape[1])
+        seconds = best_of(repeats, lambda: [rec.dtw.distances(f) for f in feats])
+        distances[backend] = [rec.dtw.distances(f) for f in feats]
+        predicted = [rec.dtw.labels[int(np.argmin(d))] for d in distances[backend]]
+        out[f"{backend}_us_per_behaviour"] = round(seconds / len(feats) * 1e6, 1)
+        out[f"{backend}_accuracy"] = float(np.mean([p == q[0] for p, q in zip(predicted, queries)]))
+    if "dtaidistance" in distances:
+        out["numpy_over_dtaidistance"] = round(out["numpy_us_per_behaviour"] / out["dtaidistance_us_per_behaviour"], 2)
+        out["max_abs_difference"] = float(max(np.abs(a - b).max() for a, b in zip(distances["numpy"], distances["dtaidistance"])))
+    return out
+
+
 def bench_hbkn(repeats: int) -> dict:
     # one step on a network that has learned something already (experiment 1's ball)
     warm = LearningSession()
@@ -114,6 +158,7 @@ def main() -> None:
     args = parser.parse_args()
     result = {
         "dtw": bench_dtw(args.queries, args.repeats, args.seed),
+        "dtw_bear": bench_bear_dtw(args.repeats),
         "hbkn": bench_hbkn(args.repeats),
         "machine": {
             "platform": platform.platform(),

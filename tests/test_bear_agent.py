@@ -1,0 +1,169 @@
+"""The bear agent in the app's loop and its viewer panel: feedback from buttons, the panel's
+drawing of the HBKN and of IF / UL, and the live tabletop scene with the bear in it."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from testbed.app.bear_agent import BearAgent
+from testbed.app.loop import App
+from testbed.errors import BadInput
+from testbed.hbkn.reading import LearningSession
+from testbed.hbkn.store import HBKNStore
+from testbed.viewer.hbkn_panel import HBKNPanel, render_hbkn, render_plot, render_status
+from testbed.viewer.state import AgentCommand
+
+
+def _tick(app, seconds: float) -> None:
+    for _ in range(int(seconds * 30)):
+        app.tick(1 / 30)
+
+
+def test_the_tabletop_bear_perceives_only_its_toys_and_attends_to_the_moving_human():
+    bear = BearAgent()
+    app = App("tabletop", agents=[bear])
+    try:
+        assert bear.objects == ["ball", "toy_car"]  # not the cubes or the cup
+        _tick(app, 1.0)
+        app.world.human.start("grasp cup")  # coffee making, far from the bear's toys
+        _tick(app, 6.0)
+        assert max(bear.if_history["human"]) == 1.0 and bear.focus in (None, "human", "ball", "toy_car")
+        app.world.human.start("WO ball")  # a wave in front of the bear: attention on the moving human
+        for _ in range(30 * 3):
+            app.tick(1 / 30)
+            if bear.focus == "human" and not app.world.bear.busy:
+                break
+        assert bear.focus == "human"
+        _tick(app, 0.3)  # the head turns towards the tracked hand
+        yaw = app.world.bear.targets.positions["head_yaw"]
+        expected = app.world.bear.head_angles(bear.last_seen["hand_right"])[0]
+        assert abs(yaw - expected) < 0.3 and abs(yaw) > 0.2
+        assert all(not r.accepted for r in bear.recognised)  # nothing addressed to the bear
+        assert bear.session is None  # two toys, none learned: no reading until a behaviour
+        extras = app.agents[0].extras()["bear"]
+        assert extras["status"] == "waiting" and extras["hbkn"]["object"] in ("ball", "toy_car")
+    finally:
+        app.close()
+
+
+def test_a_pushed_car_is_read_live_and_feedback_comes_from_the_buttons():
+    bear = BearAgent()
+    app = App("bear_play", agents=[bear])
+    try:
+        _tick(app, 1.0)
+        app.world.human.start("Pu toy_car")
+        for _ in range(30 * 12):
+            app.tick(1 / 30)
+            if bear.recognised:
+                break
+        assert [r.behaviour for r in bear.recognised] == ["Pu"] and bear.recognised[0].target == "toy_car"
+        _tick(app, 0.5)
+        assert bear.mode == "learning" and bear.hio == "toy_car"
+        command = HBKNPanel(agent="bear").press("HI", "Pu")
+        app.apply(command)  # what the viewer's queue hands the loop
+        _tick(app, 0.5)
+        assert bear.session.done and bear.session.intent == "Pu"
+        assert bear.store.exists("default", "toy_car")  # HI ended the reading: HBKN(toy car) saved
+        extras = bear.extras()["bear"]
+        assert extras["intent"] == "Pu" and extras["confirmed"]
+        assert extras["hbkn"]["utility"]["Pu"] == pytest.approx(5.0)
+    finally:
+        app.close()
+
+
+def test_bad_button_payloads_are_refused():
+    bear = BearAgent()
+    with pytest.raises(BadInput, match="feedback"):
+        bear.handle({"feedback": "Maybe", "behaviour": "Tch"})
+    with pytest.raises(BadInput, match="behaviour"):
+        bear.handle({"feedback": "Pos", "behaviour": "Kick"})
+    with pytest.raises(BadInput):
+        bear.handle({"action": "Pos(Tch"})
+
+
+def test_two_learned_toys_start_confused_and_ask(tmp_path):
+    store = HBKNStore(tmp_path)
+    for obj, seq in (("ball", "Po,Pos(Tch),Neg(Pu),Neg(Gr),WB,Th,HI(Th)"), ("toy_car", "WO,Pos(Pu),Neg(Gr),HI(Pu)")):
+        s = LearningSession()
+        s.perceive_all(seq)
+        store.save(s.hbkn, "p1", obj)
+    bear = BearAgent("p1", store)
+    app = App("bear_play", agents=[bear])
+    try:
+        _tick(app, 4.0)
+        assert bear.mode == "objects" and bear.confused
+        assert bear.ul_history[-1] == 1.0 and bear.asking  # c k2^2 passed U0 after 14 steps
+        assert [a.behaviour for a in bear.acts] == ["ask"]
+        cbkl = bear.extras()["bear"]["cbkl"]
+        assert cbkl == {"ball": ["Po", "Tch", "Gr", "Th"], "toy_car": ["WO", "Pu"]}
+    finally:
+        app.close()
+
+
+def test_the_panel_draws_nodes_by_class_edges_by_tp_and_the_plots():
+    s = LearningSession()
+    s.perceive_all("Po,Pos(Tch),Neg(Pu),Neg(Gr),WB,Th,HI(Th)")
+    net = {"object": "ball", "utility": dict(zip(s.hbkn.utilities(), s.hbkn.utility)), "edges": s.hbkn.edges(),
+           "cbkl": list(s.cbkl)}
+    svg = render_hbkn(net, net["cbkl"])
+    for b in ("WB", "WO", "Po", "Tch", "Pu", "Gr", "Re", "Th"):
+        assert f"data-node='{b}'" in svg
+    assert "data-from='Tch' data-to='Gr'" in svg and "1.00" in svg and "2.80" in svg  # TP(Tch, Gr), U(Tch)
+    assert svg.count("stroke='#dd6b20'") == 4  # the CBKL Po, Tch, Gr, Th outlined
+    wide = svg.split("data-from='Tch' data-to='Gr'")[1].split("stroke-width='")[1]
+    thin = svg.split("data-from='Gr' data-to='Re'")[1].split("stroke-width='")[1]
+    assert float(wide.split("'")[0]) > float(thin.split("'")[0])  # TP 1.00 drawn wider than 0.33
+    plot = render_plot([0.2, 0.4, 0.6], {"human": [1, 0.8, 0.6], "ball": [0.8, 0.6, 0.5]}, "IF")
+    assert plot.count("<polyline") == 2 and "data-name='human'" in plot
+    ul = render_plot([0.2, 0.4], {"UL": [0.0, 0.9]}, "UL", threshold=0.7)
+    assert "U0" in ul
+    asking = render_status({"status": "confused", "status_text": "confused", "asking": True, "ul": 1.0, "u0": 0.7})
+    calm = render_status({"status": "intent", "status_text": "intent: Th the ball", "asking": False})
+    assert "bubble" in asking and "bubble" not in calm
+
+
+def test_the_panel_sends_feedback_commands_for_the_bear():
+    sent = []
+
+    class FakeViewer:
+        def send(self, command):
+            sent.append(command)
+
+    panel = HBKNPanel(FakeViewer())
+    command = panel.press("Neg", "Gr", client_id=3)
+    assert sent == [command] and isinstance(command, AgentCommand)
+    assert command.agent == "bear" and dict(command.payload) == {"feedback": "Neg", "behaviour": "Gr"}
+
+
+def test_the_panel_updates_only_what_changed():
+    class Handle:
+        def __init__(self):
+            self.content, self.sets = None, 0
+
+        def __setattr__(self, key, value):
+            object.__setattr__(self, key, value)
+            if key == "content" and value is not None:
+                object.__setattr__(self, "sets", self.sets + 1)
+
+    class FakeGui:
+        def add_html(self, content):
+            return Handle()
+
+        def add_dropdown(self, *a, **k):
+            return type("D", (), {"value": "Tch"})()
+
+        def add_button(self, label):
+            return type("B", (), {"on_click": lambda self, f: None})()
+
+    class State:
+        extras = {"bear": {"status": "confused", "status_text": "confused", "history": {"t": [0.2], "if": {}, "ul": [0.1]},
+                           "hbkn": None}}
+
+    panel = HBKNPanel()
+    panel.build(FakeGui())
+    panel.update(State())
+    first = panel._status.sets
+    panel.update(State())
+    assert first == 1 and panel._status.sets == 1  # unchanged: nothing sent again
+    assert np.isfinite(panel._plot_period)
