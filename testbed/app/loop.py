@@ -61,6 +61,17 @@ class Agent:
         return {}
 
 
+def step_world(world: World, agents: list[Agent]) -> CameraFrame | None:
+    """One physics step; when the camera is due, render and hand the frame to every agent."""
+    world.step()
+    if not world.camera.due(world.time):
+        return None
+    frame = world.render()
+    for agent in agents:
+        agent.on_frame(frame)
+    return frame
+
+
 @dataclass
 class LoopStats:
     """Ticks counted, and the frame rate from a moving average of the tick period."""
@@ -150,12 +161,10 @@ class App:
         self._remainder = exact - steps
         for _ in range(steps):
             self._feed_script()
-            world.step()
-            if world.camera.due(world.time):
-                self.frame = world.render()
+            frame = step_world(world, self.agents)
+            if frame is not None:
+                self.frame = frame
                 self.frame_seq += 1
-                for agent in self.agents:
-                    agent.on_frame(self.frame)
         for agent in self.agents:
             agent.tick(world)
             proposal = agent.proposed_assist()
@@ -168,9 +177,10 @@ class App:
         world = self.world
         if self.scenario is None or not world.idle:
             return
-        steps = [s.human for s in self.scenario.steps if s.human]
+        steps = [s for s in self.scenario.steps if s.human or s.robot]
         if self._cursor < len(steps):
-            world.submit(HumanAction(steps[self._cursor]))
+            step = steps[self._cursor]
+            world.submit(HumanAction(step.human) if step.human else RobotAssist.for_action(world.task, step.robot))
             self._cursor += 1
         elif self.replay:
             if self._script_done_at is None:

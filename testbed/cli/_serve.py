@@ -20,13 +20,24 @@ def add_server_options(parser: argparse.ArgumentParser) -> None:
 
 
 def perception_for(viewer) -> list:
-    """The perception agent (gestures and the object layer from the camera), its panel added
-    to the viewer: every served scene has it."""
+    """The perception agent (gestures and the object layer from the camera) and the intention
+    agent that reads it, their panels added to the viewer: every served scene has them."""
     from testbed.app.perception_agent import PerceptionAgent
     from testbed.viewer.perception_panel import PerceptionPanel
 
     viewer.add_panel(PerceptionPanel())
-    return [PerceptionAgent()]
+    perception = PerceptionAgent()
+    return [perception] + intention_for(viewer, perception)
+
+
+def intention_for(viewer, perception) -> list:
+    """The intention agent (MDP states from perception, the IRL policy's suggestion, robot
+    assists to approve), its diagram panel added to the viewer."""
+    from testbed.app.intent_agent import IntentAgent
+    from testbed.viewer.intent_panel import IntentPanel
+
+    viewer.add_panel(IntentPanel())
+    return [IntentAgent(perception)]
 
 
 def serve(args: argparse.Namespace, app, viewer) -> int:

@@ -33,6 +33,7 @@ TOLERANCE_FLOOR = (16.0, 7.0, 7.0)  # Y, Cr, Cb
 TOLERANCE_CAP = (40.0, 18.0, 18.0)
 GRASP_REACH = 0.12  # a closing hand takes a prop whose middle is this close to the hand's
 HINTED_REACH = 0.2  # ... or this close, if the gesture is the one for that prop (a spoon is long)
+RETRY_FRAMES = 4  # a hand that closed on nothing keeps looking this many frames (see _update_held)
 SEEN_MIN_PIXELS = 4
 TOP_PERCENTILE = 95  # a prop's top: this percentile of its pixels' heights (at set-up and at run time)
 
@@ -199,6 +200,7 @@ class ObjectLayer:
     held: str | None = None
     grasp_hints: dict[str, str] = field(default_factory=dict)  # gesture -> the prop it holds
     _was_closed: bool = False
+    _closed_for: int = 0  # frames the hand has been closed
 
     def update(self, rgb, depth, intrinsics, skin: np.ndarray | None = None,
                hand_closed: bool | None = None, hand: np.ndarray | None = None,
@@ -242,10 +244,15 @@ class ObjectLayer:
         """Take: the moment the hand closes, the prop it closed on (one just hidden under it,
         or one against it; the gesture narrows it down, Table 1: Spoon holds the spoon). Only
         a closing hand takes things here (no robot or bear in a human's task moves a prop).
-        Carry: a held prop is where the hand is. Let go: the hand opening."""
+        Carry: a held prop is where the hand is. Let go: the hand opening. A hand that closed on
+        nothing tries again for `RETRY_FRAMES` frames while it stays closed."""
         closing = bool(hand_closed) and not self._was_closed
         if hand_closed is not None:
             self._was_closed = hand_closed
+            self._closed_for = self._closed_for + 1 if hand_closed else 0
+        # a hand still closing is often read as another grasp (Hold before GripTrans): a hand
+        # that closed on nothing keeps looking for a few frames, with each frame's gesture
+        closing = closing or (bool(hand_closed) and self.held is None and self._closed_for <= RETRY_FRAMES)
         if self.held is not None:
             if hand_point is not None:
                 self.positions[self.held] = hand_point

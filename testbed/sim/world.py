@@ -52,6 +52,17 @@ class RobotAssist:
     prop: str
     to: str
 
+    @classmethod
+    def for_action(cls, task: Task, name: str) -> "RobotAssist":
+        """The arm's move that does the task action `name`: a `place` action's target to its
+        place, a `remove` action's target back home (BadInput for other actions)."""
+        action = task.actions.get(" ".join(name.split()))
+        if action is None or action.target is None or action.motion not in ("stack", "unstack", "place"):
+            raise BadInput(f"robot action {name!r}", Problem(
+                "action", "a place or remove action of the task", repr(name)))
+        to = action.to if action.motion in ("stack", "place") and action.to else "home"
+        return cls(action.target, to)
+
 
 @dataclass(frozen=True)
 class BearBehaviour:

@@ -7,8 +7,10 @@
       - human: place blue
         expect: place green
 
-A step's `human` action is performed by the simulated human; `expect` is the suggestion the
-intention model should then give (checked by `testbed scenario run`). Validated on load like
+A step's `human` action is performed by the simulated human, its `robot` action by the arm
+(a cube move approved in the browser: `robot: place green`); `expect` is the suggestion the
+intention model should then give, and `correction: true` / `false` whether it must be shown
+as a correction of a wrong step (checked by `testbed scenario run`). Validated on load like
 a task file: unknown actions are an error naming the step.
 """
 
@@ -30,7 +32,9 @@ _STRICT = ConfigDict(extra="forbid", frozen=True)
 @dataclass(config=_STRICT)
 class Step:
     human: str | None = None
+    robot: str | None = None
     expect: str | None = None
+    correction: bool | None = None
 
 
 @dataclass(config=_STRICT)
@@ -75,9 +79,14 @@ def load_scenario(path: str | Path) -> Scenario:
         raise BadInput(file, Problem("task", "a task that loads", err.message)) from None
     problems = []
     for k, step in enumerate(spec.steps):
-        if step.human is None and step.expect is None:
-            problems.append(Problem(f"steps[{k}]", "a 'human' action and/or an 'expect'ed suggestion"))
-        for key in ("human", "expect"):
+        if step.human is None and step.robot is None and step.expect is None:
+            problems.append(Problem(f"steps[{k}]", "a 'human' or 'robot' action and/or an 'expect'ed suggestion"))
+        if step.human is not None and step.robot is not None:
+            problems.append(Problem(f"steps[{k}]", "one actor a step: 'human' or 'robot'", "both"))
+        if step.robot is not None and (task.robot is None or step.robot.split()[0] not in ("place", "remove")):
+            problems.append(Problem(f"steps[{k}].robot", "a cube move ('place <colour>' or 'remove <colour>') "
+                                    "in a task with a robot arm", repr(step.robot)))
+        for key in ("human", "robot", "expect"):
             value = getattr(step, key)
             if value is not None and " ".join(value.split()) not in task.actions:
                 problems.append(Problem(f"steps[{k}].{key}", f"an action of task {task.name} "

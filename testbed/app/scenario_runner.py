@@ -1,0 +1,102 @@
+"""`testbed scenario run`: a scripted scenario in the real scene, headless, checked step by step.
+
+For each step the simulated human (or the arm) performs the step's action, the camera
+renders, perception and the intention model read the scene, and the suggestion is compared
+with the step's `expect` (and, where the step says, whether it is shown as a correction).
+Nothing here reads the simulator's ground truth to make the suggestion: it is what the
+intention agent says from the camera frames.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass
+from xml.etree import ElementTree as ET
+
+from testbed.app.headless import Headless
+from testbed.app.intent_agent import IntentAgent, ReadingNoise
+from testbed.app.perception_agent import PerceptionAgent
+from testbed.errors import BadInput
+from testbed.sim.world import RobotAssist
+from testbed.tasks.scenario import Scenario
+
+
+@dataclass(frozen=True)
+class StepResult:
+    index: int
+    human: str | None
+    robot: str | None
+    expected: str | None
+    suggested: str | None
+    text: str | None
+    correction: bool
+    expected_correction: bool | None
+    ok: bool
+    message: str = ""
+
+
+@dataclass(frozen=True)
+class ScenarioResult:
+    name: str
+    path: str
+    task: str
+    seed: int
+    method: str
+    noise: float
+    steps: tuple[StepResult, ...]
+    seconds: float
+
+    @property
+    def passed(self) -> bool:
+        return all(s.ok for s in self.steps)
+
+    def to_dict(self) -> dict:
+        return {"scenario": self.name, "file": self.path, "task": self.task, "seed": self.seed,
+                "method": self.method, "noise": self.noise, "passed": self.passed,
+                "seconds": round(self.seconds, 2), "steps": [asdict(s) for s in self.steps]}
+
+    def junit(self) -> ET.Element:
+        suite = ET.Element("testsuite", name=f"scenario {self.name}", tests=str(len(self.steps)),
+                           failures=str(sum(not s.ok for s in self.steps)), time=f"{self.seconds:.2f}")
+        for s in self.steps:
+            what = s.human or (f"robot {s.robot}" if s.robot else "start")
+            case = ET.SubElement(suite, "testcase", classname=f"scenario.{self.name}",
+                                 name=f"step {s.index}: {what}")
+            if not s.ok:
+                ET.SubElement(case, "failure", message=s.message or "mismatch").text = (
+                    f"expected {s.expected!r}, suggested {s.suggested!r}")
+        return suite
+
+
+def run_scenario(scenario: Scenario, method: str = "irl", noise: float = 0.0, noise_seed: int = 0,
+                 perception: PerceptionAgent | None = None, on_step=None) -> ScenarioResult:
+    started = time.perf_counter()
+    perception = perception or PerceptionAgent()
+    intent = IntentAgent(perception, method, ReadingNoise(noise, noise_seed) if noise > 0 else None)
+    results = []
+    with Headless(scenario.task, scenario.seed, [perception, intent]) as run:
+        run.advance(0.6)
+        for k, step in enumerate(scenario.steps):
+            message = ""
+            try:
+                if step.human:
+                    run.perform(step.human)
+                elif step.robot:
+                    run.perform(RobotAssist.for_action(run.world.task, step.robot))
+            except BadInput as err:
+                message = f"refused: {err.message}"
+            s = intent.current()
+            suggested = s.action_name if s is not None else None
+            correction = bool(s is not None and s.off_plan)
+            ok = not message
+            if ok and step.expect is not None and suggested != step.expect:
+                ok, message = False, f"expected {step.expect!r}, suggested {suggested!r}"
+            if ok and step.correction is not None and correction != step.correction:
+                ok, message = False, f"expected {'a' if step.correction else 'no'} correction"
+            result = StepResult(k, step.human, step.robot, step.expect, suggested, s.text if s else None,
+                                correction, step.correction, ok, message)
+            results.append(result)
+            if on_step is not None:
+                on_step(result)
+    return ScenarioResult(scenario.name, scenario.path, scenario.task.name, scenario.seed, method, noise,
+                          tuple(results), time.perf_counter() - started)

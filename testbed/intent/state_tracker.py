@@ -1,0 +1,208 @@
+"""From a stream of per-frame readings to MDP steps: the `StateTracker`.
+
+Perception reads a state in every camera frame, and now and then it misreads one (a hand
+over the cup, a cube half hidden). The tracker turns the stream into the (state, action,
+next_state) steps the model learns from and the suggestion is checked against:
+
+- a new state is believed once it has been read in at least `HOLD_FRAMES` consecutive frames
+  spanning at least `HOLD_SECONDS` (a frame that encodes to no state is no evidence either
+  way): a grasp misread for a frame or two as the hand opens does not count;
+- the action of a change a -> b is the action whose effect takes a to b (the task model's
+  preconditions and effects); when b is two steps from a (a state too brief to be held),
+  the shortest way there; a change no action explains is adopted without a step (counted
+  in `unexplained`);
+- actions that leave the state unchanged (a second spoonful, more water) are seen by their
+  cues (`encoders.Cue`): the prop in hand goes to its place and leaves it again; such a cue
+  gives a self-loop step unless a state change already accounted for the action.
+
+- `stop` (Table 1: the Empty gesture) shows as the free, open hand held still for
+  `STOP_SECONDS` where the task allows stopping; once per pause (the hand must move again).
+  A recorded demonstration's end marks it too (`close_trial`), if it was not seen already.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, field
+
+from testbed.intent.encoders import Cue, StateEncoder
+from testbed.intent.episodes import Step
+from testbed.intent.scene_reading import SceneReading
+
+HOLD_SECONDS = 0.2
+"""How long a new state must be read, frame after frame, before it is believed."""
+
+HOLD_FRAMES = 3
+"""... and in at least this many frames in a row."""
+
+MAX_GAP = 2
+
+STOP_SECONDS = 1.2
+"""How long the open, empty hand must rest for a stop."""
+
+STILL_PX = 1.5
+"""The most the hand may move between two frames (overhead pixels) and count as still."""
+"""The most actions one observed change may stand for."""
+
+
+@dataclass
+class _CueState:
+    cue: Cue
+    inside: bool = False
+    entered_at_step: int = 0
+
+
+@dataclass
+class StateTracker:
+    encoder: StateEncoder
+    hold_seconds: float = HOLD_SECONDS
+    hold_frames: int = HOLD_FRAMES
+    state: int | None = None
+    steps: list[Step] = field(default_factory=list)
+    step_times: list[float] = field(default_factory=list)
+    unexplained: int = 0
+    frames: int = 0
+    unreadable: int = 0
+    _candidate: int | None = None
+    _since: float = 0.0
+    _count: int = 0
+    _cues: list[_CueState] = field(default_factory=list)
+    _hand: tuple[float, float] | None = None
+    _still_since: float | None = None
+    _stopped: bool = False
+
+    def __post_init__(self) -> None:
+        self._cues = [_CueState(c) for c in self.encoder.cues]
+
+    @property
+    def task(self):
+        return self.encoder.task
+
+    @property
+    def last_step(self) -> Step | None:
+        return self.steps[-1] if self.steps else None
+
+    def feed(self, reading: SceneReading) -> list[Step]:
+        """One frame's reading; returns the steps it completed (usually none)."""
+        self.frames += 1
+        new: list[Step] = []
+        s = self.encoder.encode(reading)
+        if s is None:
+            self.unreadable += 1
+        elif self.state is None:
+            self._hold(s, reading.time, adopt=True)
+        elif s == self.state:
+            self._candidate = None
+        else:
+            new += self._hold(s, reading.time)
+        self._record(new, reading.time)
+        cued = self._watch_cues(reading) + self._watch_stop(reading)
+        self._record(cued, reading.time)
+        return new + cued
+
+    def _record(self, steps: list[Step], time: float) -> None:
+        self.steps.extend(steps)
+        self.step_times.extend([time] * len(steps))
+
+    def close_trial(self) -> Step | None:
+        """The demonstration ended: a `stop` step where the task allows one."""
+        task = self.task
+        if self.state is None or not task.available[self.state, task.stop]:
+            return None
+        step = Step(self.state, task.stop, self.state)
+        if self.steps and self.steps[-1] == step:
+            return None  # the rest at the end was seen
+        self.steps.append(step)
+        self.step_times.append(self.step_times[-1] if self.step_times else 0.0)
+        return step
+
+    # ------------------------------------------------------------------ state changes
+
+    def _hold(self, s: int, now: float, adopt: bool = False) -> list[Step]:
+        if s != self._candidate:
+            self._candidate, self._since, self._count = s, now, 0
+        self._count += 1
+        if self._count < self.hold_frames or now - self._since < self.hold_seconds - 1e-9:
+            return []
+        previous, self.state, self._candidate = self.state, s, None
+        if adopt:
+            return []
+        steps = self.explain(previous, s)
+        if not steps:
+            self.unexplained += 1
+        return steps
+
+    def explain(self, a: int, b: int) -> list[Step]:
+        """The fewest actions (at most MAX_GAP) that take state a to b, as steps."""
+        task = self.task
+        frontier = deque([(a, [])])
+        seen = {a}
+        while frontier:
+            s, path = frontier.popleft()
+            if len(path) >= MAX_GAP:
+                continue
+            for act in range(task.n_actions):
+                s2 = task.effects.get((s, act))
+                if s2 is None or s2 == s or s2 in seen:
+                    continue
+                steps = path + [Step(s, act, s2)]
+                if s2 == b:
+                    return steps
+                seen.add(s2)
+                frontier.append((s2, steps))
+        return []
+
+    # ------------------------------------------------------------------ self-loop cues
+
+    def _watch_cues(self, reading: SceneReading) -> list[Step]:
+        out = []
+        for cs in self._cues:
+            inside = _in_zone(cs.cue, reading)
+            if inside and not cs.inside:
+                cs.inside, cs.entered_at_step = True, len(self.steps)
+            elif not inside and cs.inside:
+                cs.inside = False
+                out += self._cue_done(cs)
+        return out
+
+    def _cue_done(self, cs: _CueState) -> list[Step]:
+        task = self.task
+        act = task.action_index(cs.cue.action)
+        if any(step.action == act for step in self.steps[cs.entered_at_step:]):
+            return []  # a state change already stood for it
+        if self.state is not None and task.effects.get((self.state, act)) == self.state:
+            return [Step(self.state, act, self.state)]
+        return []
+
+
+    def _watch_stop(self, reading: SceneReading) -> list[Step]:
+        hand, previous = reading.hand, self._hand
+        self._hand = hand
+        free = reading.held is None and reading.gesture == "Empty" and hand is not None
+        if not (free and previous is not None and math.dist(hand, previous) <= STILL_PX):
+            self._still_since = None
+            if hand is not None and previous is not None and math.dist(hand, previous) > STILL_PX:
+                self._stopped = False
+            return []
+        if self._still_since is None:
+            self._still_since = reading.time
+        task = self.task
+        if (self._stopped or self.state is None or self._candidate is not None
+                or reading.time - self._still_since < STOP_SECONDS - 1e-9
+                or not task.available[self.state, task.stop]):
+            return []
+        self._stopped = True
+        return [Step(self.state, task.stop, self.state)]
+
+
+def _in_zone(cue: Cue, reading: SceneReading) -> bool:
+    if reading.held != cue.prop or cue.prop not in reading.positions:
+        return False
+    if cue.near not in reading.positions:
+        return False
+    x, y, z = reading.positions[cue.prop]
+    nx, ny, nz = reading.positions[cue.near]
+    if math.hypot(x - nx, y - ny) > cue.radius:
+        return False
+    return cue.rise is None or z - nz >= cue.rise

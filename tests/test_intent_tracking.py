@@ -1,0 +1,191 @@
+"""From per-frame readings to MDP states and steps: the encoders and the state tracker.
+
+Synthetic readings stand in for perception here (the real scene is in
+tests/test_intent_scenarios.py): each state of a known action sequence is read for a second
+at 10 Hz, and the tracker must give back exactly the steps that were performed, also when
+frames are misread at a seeded rate (the paper: the model must tolerate noise).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from testbed.intent import coffee, stacking
+from testbed.intent.encoders import CoffeeEncoder, StackingEncoder
+from testbed.intent.episodes import Step
+from testbed.intent.scene_reading import SceneReading
+from testbed.intent.state_tracker import StateTracker
+from testbed.intent.suggest import suggest
+from testbed.intent.trained import trained
+
+CUBES = {c: f"cube_{c}" for c in stacking.COLOURS}
+HZ = 10.0
+
+
+def coffee_reading(number: int, t: float = 0.0, **extra) -> SceneReading:
+    """A reading of coffee state `number` (Fig. 7): the cup's area and content, the hand."""
+    table = {1: ("outside", "empty", None), 2: ("held", "empty", "cup"), 3: ("inside", "empty", None),
+             4: ("inside", "empty", "pot"), 5: ("inside", "water", "pot"), 6: ("inside", "water", None),
+             7: ("inside", "empty", "spoon"), 8: ("inside", "coffee_powder", "spoon"),
+             9: ("inside", "coffee_powder", None), 10: ("inside", "coffee_powder", "pot")}
+    area, content, held = table[number]
+    return SceneReading(t, extra.pop("gesture", "Empty" if held is None else "Grip"), held, {"cup": area}, (),
+                        content, extra.pop("positions", {}), extra.pop("hand", None))
+
+
+def stack_reading(stack: tuple[str, ...], t: float = 0.0) -> SceneReading:
+    return SceneReading(t, "Empty", None, {}, tuple(CUBES[c] for c in stack))
+
+
+def test_coffee_encoder_reads_the_ten_states_and_nothing_else():
+    enc = CoffeeEncoder()
+    for number in range(1, 11):
+        assert coffee.STATES[enc.encode(coffee_reading(number))].number == number
+    # water with coffee is "with liquid" too (the ten states do not tell them apart)
+    assert enc.encode(SceneReading(0, None, None, {"cup": "inside"}, (), "water_coffee")) == 5
+    assert enc.encode(SceneReading(0, None, "pot", {"cup": "outside"}, (), "empty")) is None
+    assert enc.encode(SceneReading(0, None, "spoon", {"cup": "inside"}, (), "water")) is None
+    assert enc.encode(SceneReading(0, None, None, {"cup": "inside"}, (), None)) is None
+    assert enc.encode(SceneReading(0, None, "cube_red", {"cup": "inside"}, (), "empty")) is None
+
+
+def test_stacking_encoder_reads_ordered_stacks():
+    enc = StackingEncoder()
+    for i, stack in enumerate(stacking.STACKS):
+        assert enc.encode(stack_reading(stack)) == i
+    assert enc.encode(SceneReading(0, stack=("cube_blue", "cube_blue"))) is None
+    assert enc.encode(SceneReading(0, stack=("cup",))) is None
+
+
+def _stream(states, make, seconds=1.0, start=0.0):
+    """Readings of each state in turn, `seconds` each at HZ."""
+    t, out = start, []
+    for s in states:
+        for _ in range(int(seconds * HZ)):
+            out.append(make(s, t))
+            t += 1.0 / HZ
+    return out
+
+
+def _misread(readings, rate, seed, make_random):
+    rng = np.random.default_rng(seed)
+    return [make_random(rng, r.time) if rng.random() < rate else r for r in readings]
+
+
+FIG10 = [(), ("blue",), ("blue", "red"), ("blue",), ("blue", "green"), ("blue", "green", "red")]
+
+
+def test_the_tracker_gives_back_the_performed_steps():
+    task = stacking.TASK
+    tracker = StateTracker(StackingEncoder())
+    for r in _stream(FIG10, stack_reading):
+        tracker.feed(r)
+    expected = task.run(["place blue", "place red", "remove red", "place green", "place red"])
+    assert tracker.steps == expected
+    assert tracker.unexplained == 0
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_fig10_suggestions_survive_misread_frames(seed):
+    """Each frame misread at 15 % as a random other stack: the same steps, the same Fig. 10
+    suggestions (place blue, place green, remove red (correction), place green, place red, stop)."""
+    model = trained("cube_stacking", source="symbolic").model
+    states = [stacking.STACKS.index(s) for s in stacking.STACKS]
+
+    def wrong(rng, t):
+        return stack_reading(stacking.STACKS[int(rng.choice(states))], t)
+
+    readings = _misread(_stream(FIG10, stack_reading), 0.15, seed, wrong)
+    tracker = StateTracker(StackingEncoder())
+    said = []
+    for k, r in enumerate(readings):
+        tracker.feed(r)
+        if k % int(HZ) == int(HZ) - 1:  # the end of each state's second
+            s = suggest(model.task, model.policy, tracker.state, tracker.last_step)
+            said.append((s.action_name, s.off_plan))
+    assert said == [("place blue", False), ("place green", False), ("remove red", True),
+                    ("place green", False), ("place red", False), ("stop", False)]
+    assert tracker.steps == stacking.TASK.run(["place blue", "place red", "remove red", "place green", "place red"])
+
+
+def test_a_two_step_change_is_explained_by_the_shortest_path():
+    tracker = StateTracker(StackingEncoder())
+    for r in _stream([(), ("blue", "green")], stack_reading):
+        tracker.feed(r)
+    assert [stacking.TASK.actions[s.action].name for s in tracker.steps] == ["place blue", "place green"]
+
+
+def test_a_change_no_action_explains_is_adopted_without_a_step():
+    tracker = StateTracker(StackingEncoder())
+    for r in _stream([(), ("red", "green", "blue")], stack_reading):
+        tracker.feed(r)
+    assert tracker.steps == [] and tracker.unexplained == 1
+    assert tracker.state == stacking.STACKS.index(("red", "green", "blue"))
+
+
+def test_self_loops_are_seen_by_their_cues():
+    """A second spoonful (the spoon visits the can at state 8) and a second pour (the pot
+    tipped up over the cup at state 5) leave the state unchanged; their cues give the step."""
+    task = coffee.TASK_3
+    cup, can = (0.0, 0.0, 0.84), (-0.5, 0.1, 0.83)
+    far, at_can = (-0.1, -0.2, 0.97), (-0.52, 0.05, 0.97)
+    readings, t = [], 0.0
+
+    def add(number, spoon=None, pot=None, n=10):
+        nonlocal t
+        for _ in range(n):
+            pos = {"cup": cup, "coffee_can": can}
+            if spoon is not None:
+                pos["spoon"] = spoon
+            if pot is not None:
+                pos["pot"] = pot
+            readings.append(coffee_reading(number, t, positions=pos))
+            t += 0.1
+
+    add(7, spoon=far)
+    add(7, spoon=at_can, n=5)   # first spoonful: the content changes once back at the cup
+    add(8, spoon=far)
+    add(8, spoon=at_can, n=5)   # a second spoonful: the state stays 8
+    add(8, spoon=far)
+    add(9)
+    add(10, pot=(0.0, -0.2, 1.03))
+    add(5, pot=(0.0, -0.15, 1.25))  # pouring: tipped up over the cup, the cup fills
+    add(5, pot=(0.0, -0.2, 1.03))
+    add(5, pot=(0.0, -0.15, 1.25))  # more water: state 5 stays
+    add(5, pot=(0.0, -0.2, 1.03))
+    tracker = StateTracker(CoffeeEncoder(task))
+    for r in readings:
+        tracker.feed(r)
+    names = [(coffee.STATES[s.state].number, task.actions[s.action].name, coffee.STATES[s.next_state].number)
+             for s in tracker.steps]
+    assert names == [(7, "spoon up coffee", 8), (8, "spoon up coffee", 8), (8, "place spoon", 9),
+                     (9, "grasp pot", 10), (10, "pour water", 5), (5, "pour water", 5)]
+
+
+def test_stop_is_the_open_hand_at_rest_once_per_pause():
+    task = coffee.TASK_3
+    tracker = StateTracker(CoffeeEncoder(task))
+    t = 0.0
+    for k in range(40):  # state 3, the hand still at the rest for 4 s
+        tracker.feed(coffee_reading(3, t, hand=(150.0, 190.0)))
+        t += 0.1
+    stop = Step(2, task.stop, 2)
+    assert tracker.steps == [stop]  # once, not once a frame
+    for k in range(5):  # it moves, and rests again
+        tracker.feed(coffee_reading(3, t, hand=(150.0 - 10 * k, 190.0)))
+        t += 0.1
+    for k in range(20):
+        tracker.feed(coffee_reading(3, t, hand=(110.0, 190.0)))
+        t += 0.1
+    assert tracker.steps == [stop, stop]
+    assert tracker.close_trial() is None  # the rest at the end was seen
+
+
+def test_a_grasp_misread_for_two_frames_is_not_a_step():
+    tracker = StateTracker(StackingEncoder())
+    stream = _stream([("blue",)], stack_reading) + [stack_reading((), 1.0), stack_reading((), 1.1)] + \
+        _stream([("blue",)], stack_reading, start=1.2)
+    for r in stream:
+        tracker.feed(r)
+    assert tracker.steps == []

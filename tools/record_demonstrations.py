@@ -1,0 +1,95 @@
+"""Record the demonstrations the intention models learn from, in the real scene.
+
+The IRL paper's method (section 3.2): "we implement each task 100 times ... and analyze the
+transitions among them". Each trial's action sequence comes from the task's demonstration
+script with its imperfections (`testbed.intent.demonstrator`, seeded, exact rates); the
+simulated human performs it in a fresh world (its own seed: speed, amplitude and timing
+vary), the overhead camera renders, and perception reads every frame. What is written is
+what perception saw: one `SceneReading` per frame, with the performed actions beside it for
+scoring. `testbed.intent.recorded` turns the readings into episodes with the state tracker.
+
+    python tools/record_demonstrations.py --model coffee_task_3 --trials 100
+    python tools/record_demonstrations.py --model cube_stacking --trials 100 --resume
+
+Output: testbed/intent/data/<model>.jsonl.gz, one JSON line per trial (appended as each
+trial ends, so an interrupted run resumes with --resume).
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import gzip
+import json
+import sys
+import time
+from pathlib import Path
+
+from testbed.app.headless import Headless
+from testbed.app.loop import Agent
+from testbed.app.perception_agent import PerceptionAgent
+from testbed.app.readings import reading_from
+from testbed.intent.catalog import MODELS
+from testbed.intent.demonstrator import demonstrate
+from testbed.intent.recorded import data_path
+from testbed.tasks.loader import load_task
+
+RATE_HZ = 5.0  # the camera rate while recording (the live app renders at the task's 10 Hz)
+
+
+class ReadingLog(Agent):
+    name = "reading-log"
+
+    def __init__(self, perception: PerceptionAgent, keep: tuple[str, ...]):
+        self.perception, self.keep, self.readings = perception, keep, []
+
+    def on_frame(self, frame) -> None:
+        if self.perception.latest is not None:
+            self.readings.append(reading_from(self.perception.latest, self.keep).to_dict())
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--model", required=True, choices=sorted(MODELS))
+    ap.add_argument("--trials", type=int, default=100)
+    ap.add_argument("--seed", type=int, default=0, help="the demonstrator's seed; trial k's world gets seed + k")
+    ap.add_argument("--rate", type=float, default=RATE_HZ, help="camera frames per second")
+    ap.add_argument("--out", type=Path, default=None)
+    ap.add_argument("--resume", action="store_true", help="keep the trials already in the file")
+    args = ap.parse_args(argv)
+    model = MODELS[args.model]
+    out = args.out or data_path(args.model)
+    done = set()
+    if args.resume and out.exists():
+        with gzip.open(out, "rt") as f:
+            done = {json.loads(line)["trial"] for line in f if line.strip()}
+    elif out.exists():
+        out.unlink()
+    task = load_task(model.scene)
+    task = dataclasses.replace(task, camera=dataclasses.replace(task.camera, rate_hz=args.rate))
+    episodes = demonstrate(model.script, args.trials, seed=args.seed)
+    reader = None
+    for k, truth in enumerate(episodes):
+        if k in done:
+            continue
+        started = time.perf_counter()
+        perception = PerceptionAgent(reader)
+        reader = perception.reader
+        log = ReadingLog(perception, model.keep)
+        actions = [model.script.task.actions[s.action].name for s in truth]
+        with Headless(task, args.seed + k, [perception, log]) as run:
+            for action in actions:
+                run.perform(action)
+            sim_time = run.world.time
+        line = {"trial": k, "seed": args.seed + k, "rate_hz": args.rate, "actions": actions,
+                "truth": [list(s) for s in truth], "readings": log.readings}
+        with gzip.open(out, "at") as f:
+            f.write(json.dumps(line, separators=(",", ":")) + "\n")
+        print(json.dumps({"trial": k, "actions": len(actions), "frames": len(log.readings),
+                          "sim_s": round(sim_time, 1), "wall_s": round(time.perf_counter() - started, 1)}),
+              flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
