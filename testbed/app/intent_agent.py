@@ -121,9 +121,11 @@ class IntentAgent(Agent):
         watch, s = self.active, self.current()
         if s is None:
             return None
-        text = s.text if not s.off_plan else f"{s.text} (that step left the plan: it was {s.expected})"
-        return SuggestionView(text, s.off_plan, f"{watch.trained.model.method} policy, {watch.trained.model.task.name}, "
-                                                f"state {watch.trained.model.task.states[s.state].number}")
+        model = watch.trained.model
+        source = f"{model.method} policy · {model.task.name} · state {model.task.states[s.state].number}"
+        if s.off_plan:
+            source = f"your last step left the plan (the plan was: {s.expected}) · " + source
+        return SuggestionView(s.text, s.off_plan, source)
 
     def proposed_assist(self) -> RobotAssist | None:
         """The suggested cube move, once per state, when the arm is free to do it."""

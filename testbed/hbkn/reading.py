@@ -65,6 +65,22 @@ __all__ = [
 ]
 
 
+class _Uncertain:
+    """What both sessions show of their uncertainty level (eq. 3); `self.uncertainty` is theirs."""
+
+    def tick(self) -> float:
+        """One time step of eq. 3: k2 += 1 while confused. Returns UL."""
+        return self.uncertainty.tick()
+
+    @property
+    def uncertainty_level(self) -> float:
+        return self.uncertainty.level
+
+    @property
+    def asks_for_information(self) -> bool:
+        return self.uncertainty.asks_for_information
+
+
 @dataclass(frozen=True)
 class ReadingStep:
     """What one HA did in Fig. 3(a): Algorithm 1's update (if any), the CBKL and the status."""
@@ -87,7 +103,7 @@ class ReadingStep:
         }
 
 
-class LearningSession:
+class LearningSession(_Uncertain):
     """Fig. 3(a): simultaneous HBKN learning and intention reading for one object (the HIO).
 
     `status` is None until the first HA. `pending_trials` are the trial behaviours the robot
@@ -160,18 +176,6 @@ class LearningSession:
         else:  # the human showed a behaviour or confirmed the intention: earlier trials are moot
             self.pending_trials = ()
 
-    def tick(self) -> float:
-        """One time step of eq. 3: k2 += 1 while confused. Returns UL."""
-        return self.uncertainty.tick()
-
-    @property
-    def uncertainty_level(self) -> float:
-        return self.uncertainty.level
-
-    @property
-    def asks_for_information(self) -> bool:
-        return self.uncertainty.asks_for_information
-
     def save(self, store: HBKNStore, participant: str, *, replace_corrupt: bool = False):
         return store.save(self.hbkn, participant, self.hio, replace_corrupt=replace_corrupt)
 
@@ -188,7 +192,7 @@ class ObjectsStep:
         return self.inference.status
 
 
-class ObjectsSession:
+class ObjectsSession(_Uncertain):
     """Fig. 3(b): intention reading with the learned HBKNs of several perceived objects.
 
     The robot starts Confused: it does not know which object the human means (exp. 2: "the
@@ -239,13 +243,3 @@ class ObjectsSession:
         self.steps.append(step)
         return step
 
-    def tick(self) -> float:
-        return self.uncertainty.tick()
-
-    @property
-    def uncertainty_level(self) -> float:
-        return self.uncertainty.level
-
-    @property
-    def asks_for_information(self) -> bool:
-        return self.uncertainty.asks_for_information

@@ -44,6 +44,22 @@ class Action:
     name: str
 
 
+def action_index(actions, name: str, where: str = "") -> int:
+    """The index of the action called `name` (KeyError naming `where` if none)."""
+    for i, a in enumerate(actions):
+        if a.name == name:
+            return i
+    raise KeyError(f"{where + ': ' if where else ''}no action {name!r}")
+
+
+def state_index(states, key: int | str, where: str = "") -> int:
+    """The index of a state from its paper number (int) or its name (str)."""
+    for i, s in enumerate(states):
+        if (isinstance(key, str) and s.name == key) or (not isinstance(key, str) and s.number == key):
+            return i
+    raise KeyError(f"{where + ': ' if where else ''}no state {key!r}")
+
+
 @dataclass(frozen=True, eq=False)
 class MDP:
     """A finite MDP with action preconditions.
@@ -123,17 +139,11 @@ class MDP:
         return len(self.actions)
 
     def action_index(self, name: str) -> int:
-        for i, a in enumerate(self.actions):
-            if a.name == name:
-                return i
-        raise KeyError(f"no action named {name!r}")
+        return action_index(self.actions, name)
 
     def state_index(self, key: int | str) -> int:
         """The index of a state given its paper number (int) or its name (str)."""
-        for i, s in enumerate(self.states):
-            if (isinstance(key, str) and s.name == key) or (not isinstance(key, str) and s.number == key):
-                return i
-        raise KeyError(f"no state {key!r}")
+        return state_index(self.states, key)
 
     # --- derived matrices -----------------------------------------------------------------
     def check_policy(self, policy, field_name: str = "policy", source: str | None = None) -> np.ndarray:

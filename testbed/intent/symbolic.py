@@ -22,7 +22,7 @@ import scipy.sparse as sp
 from testbed.errors import BadInput, Problem
 from testbed.intent.constants import GAMMA
 from testbed.intent.episodes import Step
-from testbed.intent.mdp import MDP, Action, State
+from testbed.intent.mdp import MDP, Action, State, action_index, state_index
 
 
 @dataclass(frozen=True, eq=False)
@@ -89,17 +89,11 @@ class SymbolicTask:
         return self._available
 
     def action_index(self, name: str) -> int:
-        for i, a in enumerate(self.actions):
-            if a.name == name:
-                return i
-        raise KeyError(f"task {self.name}: no action {name!r}")
+        return action_index(self.actions, name, f"task {self.name}")
 
     def state_index(self, key: int | str) -> int:
         """A state's index from its paper number (int) or its name (str)."""
-        for i, s in enumerate(self.states):
-            if (isinstance(key, str) and s.name == key) or (not isinstance(key, str) and s.number == key):
-                return i
-        raise KeyError(f"task {self.name}: no state {key!r}")
+        return state_index(self.states, key, f"task {self.name}")
 
     def action_names(self, policy) -> list[str]:
         return [self.actions[int(a)].name for a in policy]

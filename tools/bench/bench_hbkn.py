@@ -23,8 +23,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import sys
 import time
 from pathlib import Path
@@ -36,7 +34,13 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 from testbed.hbkn import synthetic  # noqa: E402
 from testbed.hbkn.constants import BEHAVIOURS  # noqa: E402
 from testbed.hbkn.dtw import DTWRecognizer, Template, dtaidistance_available  # noqa: E402
-from testbed.hbkn.reading import LearningSession, infer_intent_from_hbkn, parse_action, parse_sequence  # noqa: E402
+from testbed.hbkn.reading import (  # noqa: E402
+    LearningSession,
+    infer_intent_from_hbkn,
+    parse_action,
+    parse_sequence,
+)
+from testbed.machine import describe_machine
 
 
 def best_of(repeats: int, fn) -> float:
@@ -160,13 +164,7 @@ def main() -> None:
         "dtw": bench_dtw(args.queries, args.repeats, args.seed),
         "dtw_bear": bench_bear_dtw(args.repeats),
         "hbkn": bench_hbkn(args.repeats),
-        "machine": {
-            "platform": platform.platform(),
-            "processor": platform.processor() or platform.machine(),
-            "cpus": os.cpu_count(),
-            "python": platform.python_version(),
-            "numpy": np.__version__,
-        },
+        "machine": describe_machine(),
     }
     print(json.dumps(result))
 

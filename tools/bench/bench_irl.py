@@ -23,13 +23,9 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import sys
 import time
 from pathlib import Path
-
-import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
@@ -37,6 +33,7 @@ from testbed.intent import irl
 from testbed.intent.constants import GAMMA, LAMBDA, R_MAX
 from testbed.intent.mdp import is_optimal, reward_from_states
 from testbed.intent.random_mdp import planted_policy, random_sparse_mdp
+from testbed.machine import describe_machine
 
 
 def run(mdp, policy, formulation: str, method: str, repeats: int) -> dict:
@@ -105,13 +102,7 @@ def main() -> None:
         "lambda": LAMBDA, "r_max": R_MAX, "gamma": GAMMA, "successors": args.successors, "seed": args.seed,
         "sizes": sizes,
         "total_seconds": round(time.perf_counter() - t0, 1),
-        "machine": {
-            "platform": platform.platform(),
-            "processor": platform.processor() or platform.machine(),
-            "cpus": os.cpu_count(),
-            "python": platform.python_version(),
-            "numpy": np.__version__,
-        },
+        "machine": describe_machine(),
     }
     print(json.dumps(result))
 

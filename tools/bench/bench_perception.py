@@ -13,14 +13,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import time
 
 import numpy as np
 import torch
 
 from testbed.app.perception_agent import PerceptionAgent
+from testbed.machine import describe_machine
 from testbed.perception.calibration import calibrate
 from testbed.perception.gesture_cnn import predict
 from testbed.perception.hands import working_hand
@@ -143,8 +142,7 @@ def main() -> None:
     parser.add_argument("--curve-n", type=int, default=1500)
     parser.add_argument("--seeds", type=int, default=3, help="runs per task for the object layer's accuracy")
     args = parser.parse_args()
-    out = {"benchmark": "perception", "machine": {"cpus": os.cpu_count(), "processor": platform.machine(),
-                                                 "python": platform.python_version(), "torch": torch.__version__},
+    out = {"benchmark": "perception", "machine": describe_machine(),
            "per_frame": pipeline(args.frames), "object_layer": object_layer_accuracy(range(args.seeds))}
     if args.curve:
         out["accuracy_against_render_time"] = curve(args.curve_n)

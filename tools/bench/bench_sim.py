@@ -12,16 +12,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import time
 from dataclasses import replace
 
-import numpy as np
-
-import testbed.sim  # noqa: F401  (imports pybullet quietly)
 import pybullet as p
 
+import testbed.sim  # noqa: F401  (imports pybullet quietly)
+from testbed.machine import describe_machine
 from testbed.sim.world import PHYSICS_HZ, World
 from testbed.tasks.loader import load_task
 
@@ -84,8 +81,7 @@ def main() -> None:
     parser.add_argument("--seconds", type=float, default=2.0, help="simulated seconds per physics run")
     parser.add_argument("--frames", type=int, default=30, help="frames per camera measurement")
     args = parser.parse_args()
-    result = {"benchmark": "sim", "machine": {"cpus": os.cpu_count(), "processor": platform.machine(),
-                                              "python": platform.python_version(), "numpy": np.__version__},
+    result = {"benchmark": "sim", "machine": describe_machine(),
               "physics": physics(args.seconds), "camera": camera(args.frames)}
     print(json.dumps(result, indent=1))
 

@@ -13,13 +13,12 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
-import os
-import platform
 import subprocess
 import sys
 import time
 
 from testbed.app.loop import LOOP_HZ, App
+from testbed.machine import describe_machine
 from testbed.paths import tasks_dir
 from testbed.tasks.scenario import load_scenario
 from testbed.viewer.server import Viewer
@@ -85,8 +84,7 @@ def main() -> None:
     args = parser.parse_args()
     with contextlib.redirect_stdout(sys.stderr):
         result = {"benchmark": "viewer",
-                  "machine": {"cpus": os.cpu_count(), "processor": platform.machine(),
-                              "python": platform.python_version()},
+                  "machine": describe_machine(),
                   "delivery": [delivery(n, args.seconds) for n in (1, 10)],
                   "loop": loop_rate(args.ticks)}
     print(json.dumps(result, indent=1))

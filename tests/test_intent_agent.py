@@ -1,0 +1,63 @@
+"""The intention agent in the loop: what it proposes to the arm, what its panel shows."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from testbed.app.headless import Headless
+from testbed.app.intent_agent import IntentAgent, _layers
+from testbed.app.perception_agent import PerceptionAgent
+from testbed.intent import coffee, stacking
+from testbed.sim.world import RobotAssist
+from testbed.tasks.loader import load_task
+from testbed.viewer.intent_diagram import RADIUS, YELLOW, draw, layout
+from testbed.viewer.intent_panel import IntentPanel
+
+
+def test_the_agent_proposes_the_suggested_cube_move_once_and_describes_its_model():
+    perception = PerceptionAgent()
+    intent = IntentAgent(perception)
+    with Headless(load_task("cube_stacking"), 2, [perception, intent]) as run:
+        run.advance(0.6)
+        assert intent.current().action_name == "place blue"
+        assert intent.proposed_assist() == RobotAssist("cube_blue", "stack")
+        assert intent.proposed_assist() is None  # once per state
+        run.perform("place blue")
+        assert intent.proposed_assist() == RobotAssist("cube_green", "stack")
+        extras = intent.extras()["intent"]
+    assert extras["model"] == "cube_stacking" and extras["method"] == "irl"
+    assert extras["states"][extras["state"]].endswith("blue")
+    assert extras["steps"] == [[0, "place blue", 1]]
+    assert len(extras["reward"]) == len(extras["policy"]) == len(extras["next"]) == 16
+    text = IntentPanel.describe(extras)
+    assert "place green" in text and "blue" in text
+
+
+def test_the_coffee_scene_gives_no_robot_assist():
+    perception = PerceptionAgent()
+    intent = IntentAgent(perception)
+    with Headless(load_task("coffee_making"), 0, [perception, intent]) as run:
+        run.advance(0.6)
+        assert intent.current().action_name == "grasp cup"
+        assert intent.proposed_assist() is None
+
+
+def test_layers_put_stacks_in_columns_by_height():
+    assert _layers(stacking.TASK) == [len(st) for st in stacking.STACKS]
+    layers = _layers(coffee.TASK_3)
+    assert layers[0] == 0 and layers[1] == 1 and layers[2] == 2 and layers[3] == layers[6] == 3
+
+
+def test_the_diagram_rings_the_current_state_in_yellow():
+    task = stacking.TASK
+    layers = _layers(task)
+    nxt = [task.effects[(s, task.stop)] for s in range(task.n_states)]
+    for current in (0, 5, 15):
+        img = draw([s.number for s in task.states], layers, nxt, current, list(np.linspace(-1, 1, 16)))
+        x, y = layout(layers)[current]
+        ring = img[y - RADIUS - 1:y + RADIUS + 2, x - RADIUS - 1:x + RADIUS + 2].reshape(-1, 3)
+        assert (np.abs(ring.astype(int) - YELLOW).sum(axis=1) < 30).sum() > 20
+        others = [layout(layers)[s] for s in range(16) if s != current]
+        for ox, oy in others:
+            patch = img[oy - RADIUS:oy + RADIUS + 1, ox - RADIUS:ox + RADIUS + 1].reshape(-1, 3)
+            assert (np.abs(patch.astype(int) - YELLOW).sum(axis=1) < 30).sum() < 5
