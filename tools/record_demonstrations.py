@@ -9,21 +9,27 @@ what perception saw: one `SceneReading` per frame, with the performed actions be
 scoring. `testbed.intent.recorded` turns the readings into episodes with the state tracker.
 
     python tools/record_demonstrations.py --model coffee_task_3 --trials 100
-    python tools/record_demonstrations.py --model cube_stacking --trials 100 --resume
+    python tools/record_demonstrations.py --model cube_stacking --trials 100 --resume --jobs 2
 
 Output: testbed/intent/data/<model>.jsonl.gz, one JSON line per trial (appended as each
-trial ends, so an interrupted run resumes with --resume).
+trial ends, in whatever order the workers finish, so an interrupted run resumes with
+--resume; readers sort by trial).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
+import functools
 import gzip
 import json
+import multiprocessing
 import sys
 import time
 from pathlib import Path
+
+import torch
 
 from testbed.app.headless import Headless
 from testbed.app.loop import Agent
@@ -32,6 +38,7 @@ from testbed.app.readings import reading_from
 from testbed.intent.catalog import MODELS
 from testbed.intent.demonstrator import demonstrate
 from testbed.intent.recorded import data_path
+from testbed.perception.pipeline import GestureReader
 from testbed.tasks.loader import load_task
 
 RATE_HZ = 5.0  # the camera rate while recording (the live app renders at the task's 10 Hz)
@@ -48,6 +55,31 @@ class ReadingLog(Agent):
             self.readings.append(reading_from(self.perception.latest, self.keep).to_dict())
 
 
+def record_trial(job: tuple) -> tuple[dict, dict]:
+    """One trial in a fresh world: (the JSON line to store, a progress line)."""
+    name, scene_task, seed, k, truth = job
+    model = MODELS[name]
+    started = time.perf_counter()
+    perception = PerceptionAgent(_reader())
+    log = ReadingLog(perception, model.keep)
+    actions = [model.script.task.actions[s.action].name for s in truth]
+    with Headless(scene_task, seed + k, [perception, log]) as run:
+        for action in actions:
+            run.perform(action)
+        sim_time = run.world.time
+    line = {"trial": k, "seed": seed + k, "rate_hz": scene_task.camera.rate_hz, "actions": actions,
+            "truth": [list(s) for s in truth], "readings": log.readings}
+    return line, {"trial": k, "actions": len(actions), "frames": len(log.readings),
+                  "sim_s": round(sim_time, 1), "wall_s": round(time.perf_counter() - started, 1)}
+
+
+@functools.cache
+def _reader():
+    """The gesture reader, loaded once per process."""
+    torch.set_num_threads(1)
+    return GestureReader.from_weights()
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--model", required=True, choices=sorted(MODELS))
@@ -56,6 +88,7 @@ def main(argv=None) -> int:
     ap.add_argument("--rate", type=float, default=RATE_HZ, help="camera frames per second")
     ap.add_argument("--out", type=Path, default=None)
     ap.add_argument("--resume", action="store_true", help="keep the trials already in the file")
+    ap.add_argument("--jobs", type=int, default=1, help="trials run side by side in worker processes")
     args = ap.parse_args(argv)
     model = MODELS[args.model]
     out = args.out or data_path(args.model)
@@ -68,26 +101,17 @@ def main(argv=None) -> int:
     task = load_task(model.scene)
     task = dataclasses.replace(task, camera=dataclasses.replace(task.camera, rate_hz=args.rate))
     episodes = demonstrate(model.script, args.trials, seed=args.seed)
-    reader = None
-    for k, truth in enumerate(episodes):
-        if k in done:
-            continue
-        started = time.perf_counter()
-        perception = PerceptionAgent(reader)
-        reader = perception.reader
-        log = ReadingLog(perception, model.keep)
-        actions = [model.script.task.actions[s.action].name for s in truth]
-        with Headless(task, args.seed + k, [perception, log]) as run:
-            for action in actions:
-                run.perform(action)
-            sim_time = run.world.time
-        line = {"trial": k, "seed": args.seed + k, "rate_hz": args.rate, "actions": actions,
-                "truth": [list(s) for s in truth], "readings": log.readings}
-        with gzip.open(out, "at") as f:
-            f.write(json.dumps(line, separators=(",", ":")) + "\n")
-        print(json.dumps({"trial": k, "actions": len(actions), "frames": len(log.readings),
-                          "sim_s": round(sim_time, 1), "wall_s": round(time.perf_counter() - started, 1)}),
-              flush=True)
+    jobs = [(args.model, task, args.seed, k, truth) for k, truth in enumerate(episodes) if k not in done]
+    with contextlib.ExitStack() as stack:
+        if args.jobs > 1:
+            pool = stack.enter_context(multiprocessing.get_context("spawn").Pool(args.jobs))
+            results = pool.imap_unordered(record_trial, jobs)
+        else:
+            results = map(record_trial, jobs)
+        for line, progress in results:  # only this process writes the file
+            with gzip.open(out, "at") as f:
+                f.write(json.dumps(line, separators=(",", ":")) + "\n")
+            print(json.dumps(progress), flush=True)
     return 0
 
 

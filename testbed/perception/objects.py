@@ -201,6 +201,7 @@ class ObjectLayer:
     grasp_hints: dict[str, str] = field(default_factory=dict)  # gesture -> the prop it holds
     _was_closed: bool = False
     _closed_for: int = 0  # frames the hand has been closed
+    _resting_cup: Sighting | None = None  # the container last seen whole and standing
 
     def update(self, rgb, depth, intrinsics, skin: np.ndarray | None = None,
                hand_closed: bool | None = None, hand: np.ndarray | None = None,
@@ -403,9 +404,19 @@ class ObjectLayer:
 
     def _update_content(self, sightings, ycc, heights, intrinsics) -> None:
         """The content's colour at the content's depth in the cup's mouth (so a spoon or a
-        spout over the cup is not read as content); kept while the mouth is hidden."""
+        spout over the cup is not read as content); kept while the mouth is hidden. A pot
+        tilted over the cup can hide all but a sliver of it, too little to find the cup by:
+        a cup nobody holds has not moved, so the sliver is read where it was last seen whole."""
+        if not self.model.contents:
+            return
         cup = next((s for n, s in sightings.items() if self.model.props[n].container), None)
-        if cup is None or not self.model.contents or cup.lifted:
+        if cup is not None and not cup.lifted and not cup.partial:
+            self._resting_cup = cup
+        if self._resting_cup is not None and self.held == self._resting_cup.name:
+            self._resting_cup = None  # taken: where it stood says nothing any more
+        if cup is None and self._resting_cup is not None:
+            cup = self._resting_cup
+        if cup is None or cup.lifted:
             return
         look = self.model.props[cup.name]
         surface = cup.height - look.content_depth
