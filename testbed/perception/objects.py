@@ -266,6 +266,8 @@ class ObjectLayer:
             candidates = [hinted] if hinted in self.model.props else list(self.model.props)
             near = []
             for name in candidates:
+                if name in self.stack[:-1]:
+                    continue  # under another cube: only the top of a stack can be taken
                 seen = sightings.get(name)
                 if seen is not None and not seen.touching and name != hinted:
                     continue  # in plain view and apart from the hand: not taken
