@@ -16,7 +16,12 @@ from testbed.hbkn.constants import BEHAVIOURS
 from testbed.hbkn.dtw import dtaidistance_available
 from testbed.hbkn.features import FEATURE_DIMS, features, to_body_frame
 from testbed.hbkn.segment import PauseSegmenter, find_segments
-from testbed.hbkn.templates import DATA_DIR, DEFAULT_TEMPLATES, BehaviourRecognizer, load_templates
+from testbed.hbkn.templates import (
+    DATA_DIR,
+    DEFAULT_TEMPLATES,
+    BehaviourRecognizer,
+    load_templates,
+)
 from testbed.paths import PROJECT_ROOT
 
 HUMAN_SET = DATA_DIR / "human_behaviours.npz"

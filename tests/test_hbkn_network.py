@@ -10,7 +10,7 @@ import pytest
 
 from testbed.errors import BadInput
 from testbed.hbkn import store as store_module
-from testbed.hbkn.constants import BEHAVIOURS, C, CLASSES, ETA, INITIAL_EDGES, U0
+from testbed.hbkn.constants import BEHAVIOURS, CLASSES, ETA, INITIAL_EDGES, U0, C
 from testbed.hbkn.network import HBKN
 from testbed.hbkn.reading import (
     ActionKind,

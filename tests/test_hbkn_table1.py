@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 import testbed.hbkn
-from testbed.hbkn.constants import BEHAVIOURS, C, INTENTION_VERBS, U0
+from testbed.hbkn.constants import BEHAVIOURS, INTENTION_VERBS, U0, C
 from testbed.hbkn.reading import (
     ActionKind,
     LearningSession,

@@ -29,7 +29,7 @@ def scene():
         frames = [world.render()]
         world.perform("place cup")
         frames.append(world.render())
-        hands = lambda f: np.isin(f.segmentation, [f.body_ids["hand_right"], f.body_ids["hand_left"]])  # noqa: E731
+        hands = lambda f: np.isin(f.segmentation, [f.body_ids["hand_right"], f.body_ids["hand_left"]])
         model = SkinModel.fit(np.concatenate([skin_samples(f.rgb, hands(f)) for f in frames]))
         world.perform("grasp pot")  # a pose the model was not fitted on
         yield world, model, hands

@@ -29,12 +29,12 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-import record_human_behaviours as recorder  # noqa: E402
+import record_human_behaviours as recorder
 
-from testbed.hbkn.constants import BEHAVIOURS  # noqa: E402
-from testbed.hbkn.dtw import BACKENDS  # noqa: E402
-from testbed.hbkn.segment import find_segments  # noqa: E402
-from testbed.hbkn.templates import BehaviourRecognizer, load_templates  # noqa: E402
+from testbed.hbkn.constants import BEHAVIOURS
+from testbed.hbkn.dtw import BACKENDS
+from testbed.hbkn.segment import find_segments
+from testbed.hbkn.templates import BehaviourRecognizer, load_templates
 
 
 def evaluate(recordings, recognizer: BehaviourRecognizer) -> dict:

@@ -24,11 +24,11 @@ import yaml
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from testbed.hbkn.actions import ActionKind, parse_action  # noqa: E402
-from testbed.hbkn.constants import INTENTION_VERBS  # noqa: E402
-from testbed.hbkn.reading import LearningSession  # noqa: E402
-from testbed.hbkn.templates import DATA_DIR  # noqa: E402
-from testbed.paths import tasks_dir  # noqa: E402
+from testbed.hbkn.actions import ActionKind, parse_action
+from testbed.hbkn.constants import INTENTION_VERBS
+from testbed.hbkn.reading import LearningSession
+from testbed.hbkn.templates import DATA_DIR
+from testbed.paths import tasks_dir
 
 TABLE = DATA_DIR.parent / "table1.json"
 OBJECT_WORDS = {"ball": "ball", "car": "toy_car"}

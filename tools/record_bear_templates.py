@@ -28,11 +28,11 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from testbed.hbkn.constants import BEHAVIOURS  # noqa: E402
-from testbed.hbkn.features import to_body_frame  # noqa: E402
-from testbed.hbkn.templates import DEFAULT_TEMPLATES  # noqa: E402
-from testbed.sim.tracker import RATE_HZ  # noqa: E402
-from testbed.sim.world import PHYSICS_HZ, BearBehaviour, World  # noqa: E402
+from testbed.hbkn.constants import BEHAVIOURS
+from testbed.hbkn.features import to_body_frame
+from testbed.hbkn.templates import DEFAULT_TEMPLATES
+from testbed.sim.tracker import RATE_HZ
+from testbed.sim.world import PHYSICS_HZ, BearBehaviour, World
 
 OBJECTS = ("ball", "toy_car")
 STILL = 0.02  # m/s: paw speed below which a sample at either end counts as rest

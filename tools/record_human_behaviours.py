@@ -24,9 +24,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from testbed.hbkn.constants import BEHAVIOURS  # noqa: E402
-from testbed.sim.tracker import MarkerTracker, stack  # noqa: E402
-from testbed.sim.world import World  # noqa: E402
+from testbed.hbkn.constants import BEHAVIOURS
+from testbed.sim.tracker import MarkerTracker, stack
+from testbed.sim.world import World
 
 OBJECTS = ("ball", "toy_car")
 LEAD, TAIL = 1.0, 2.0  # seconds of rest kept before and after the behaviour

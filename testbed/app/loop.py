@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+
 from testbed.errors import BadInput
 from testbed.sim.description import describe
 from testbed.sim.snapshot import CameraFrame
@@ -18,8 +19,20 @@ from testbed.sim.world import PHYSICS_HZ, HumanAction, RobotAssist, World
 from testbed.tasks.loader import available_tasks, load_task
 from testbed.tasks.scenario import Scenario
 from testbed.viewer.state import (
-    AgentCommand, ApproveAssist, ChooseTask, Command, DoHumanAction, Pause, Play, RejectAssist, Reset, SetSpeed, Step,
-    StatusView, SuggestionView, ViewState,
+    AgentCommand,
+    ApproveAssist,
+    ChooseTask,
+    Command,
+    DoHumanAction,
+    Pause,
+    Play,
+    RejectAssist,
+    Reset,
+    SetSpeed,
+    StatusView,
+    Step,
+    SuggestionView,
+    ViewState,
 )
 
 LOOP_HZ = 30.0

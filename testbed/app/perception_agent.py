@@ -17,7 +17,6 @@ from testbed.perception.pipeline import GestureReader
 from testbed.sim.world import World
 from testbed.training.object_data import appearance_for, scene_geometry
 
-
 #: The IRL paper's Table 1 read as which prop each gesture holds (when the task has it).
 GRASP_HINTS = {"Spoon": "spoon", "GripTrans": "pot", "Hold": "cup"}
 

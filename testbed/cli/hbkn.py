@@ -20,8 +20,8 @@ from __future__ import annotations
 import argparse
 import json
 import zipfile
+from collections.abc import Callable
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 
@@ -85,7 +85,7 @@ def _replay(args: argparse.Namespace) -> int:
     }
     lines = [f"replayed {len(actions)} action(s): {', '.join(str(a) for a in actions)}"]
     for step in session.steps:
-        lines.append(f"  {str(step.action):10s} -> {step.status}   CBKL [{', '.join(step.cbkl)}]")
+        lines.append(f"  {step.action!s:10s} -> {step.status}   CBKL [{', '.join(step.cbkl)}]")
     lines.append("utility    " + "  ".join(f"{b}={u:.2f}" for b, u in zip(BEHAVIOURS, net.utility)))
     lines.append("transitions " + "; ".join(f"{a}->{b} {p:.2f}" for a, row in net.edges().items() for b, p in row.items()))
     lines.append(f"CBKL       [{', '.join(session.cbkl)}]")

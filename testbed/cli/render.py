@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+
 from testbed.cli._common import add_json, add_task, emit, output_file, write_png
 from testbed.errors import EXIT_OK
 from testbed.sim.world import World

@@ -15,9 +15,9 @@ source, the item's position and what was expected.
 from __future__ import annotations
 
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass
 from enum import Enum
-from typing import Iterable
 
 from testbed.errors import BadInput, Problem
 from testbed.hbkn.constants import ALPHA, BEHAVIOURS, BETA, GAMMA

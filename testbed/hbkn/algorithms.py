@@ -21,9 +21,9 @@ literal reading says so, and names the rows that force it. In short:
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from enum import Enum
-from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 

@@ -22,8 +22,8 @@ robot was confused regarding which object it should pay attention to").
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Mapping
 
 import numpy as np
 

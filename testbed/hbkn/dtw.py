@@ -25,9 +25,10 @@ recogniser is built with `normalise=False`.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Literal, Sequence
+from typing import Literal
 
 import numpy as np
 
@@ -101,8 +102,10 @@ def normalise(x, source: str = "trajectory") -> np.ndarray:
 def dtaidistance_available() -> bool:
     """True when dtaidistance's C extension loads (the fast backend exists)."""
     try:
-        from dtaidistance import dtw_cc  # noqa: F401
-        from dtaidistance import dtw_ndim  # noqa: F401
+        from dtaidistance import (
+            dtw_cc,  # noqa: F401
+            dtw_ndim,  # noqa: F401
+        )
     except Exception:  # any import failure just means: not available
         return False
     return True

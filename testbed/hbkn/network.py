@@ -12,8 +12,9 @@ participant and object) in `store.py`. This module knows nothing of either.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any, Mapping
+from typing import Any
 
 import numpy as np
 

@@ -15,11 +15,17 @@ This module also re-exports the parts a caller needs (actions, status, the algor
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Mapping, Sequence
 
 from testbed.errors import BadInput, Problem
-from testbed.hbkn.actions import ActionKind, HumanAction, behaviour, parse_action, parse_sequence
+from testbed.hbkn.actions import (
+    ActionKind,
+    HumanAction,
+    behaviour,
+    parse_action,
+    parse_sequence,
+)
 from testbed.hbkn.algorithms import (
     ObjectInference,
     SearchResult,

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from testbed.hbkn.constants import C, U0
+from testbed.hbkn.constants import U0, C
 
 
 def uncertainty_level(k2: int, confused: bool = True, c: float = C) -> float:

@@ -47,7 +47,7 @@ class GestureReader:
     fov_deg: float
 
     @classmethod
-    def from_weights(cls, folder: str | Path = WEIGHTS) -> "GestureReader":
+    def from_weights(cls, folder: str | Path = WEIGHTS) -> GestureReader:
         models, skin, meta = load_models(folder)
         return cls(skin, models["modified"], models["traditional"], int(meta.get("sensor", 512)),
                    float(meta.get("camera_distance", 1.6)), float(meta.get("camera_fov", 53.0)))

@@ -23,7 +23,13 @@ import numpy as np
 from scipy.special import logsumexp
 
 from testbed.errors import BadInput, Problem
-from testbed.perception.images import apply_gains, check_rgb, grey_world, grey_world_gains, to_crcb
+from testbed.perception.images import (
+    apply_gains,
+    check_rgb,
+    grey_world,
+    grey_world_gains,
+    to_crcb,
+)
 
 #: Components whose area is outside this range (square metres at the table) are not hands:
 #: a palm is about 75 cm^2, a hand and forearm about 320 cm^2, two crossing arms twice that.
@@ -58,7 +64,7 @@ class SkinModel:
 
     @classmethod
     def fit(cls, skin_crcb: np.ndarray, components: int = 3, recall: float = 0.97,
-            margin: float = MARGIN, seed: int = 0) -> "SkinModel":
+            margin: float = MARGIN, seed: int = 0) -> SkinModel:
         """Fit the mixture to skin chroma samples (N x 2); the threshold keeps `recall` of
         them, lowered by `margin` nats: rendered skin takes few distinct chroma values, so a
         threshold exactly at a sample's density would drop that whole value at a shift of one
@@ -126,7 +132,7 @@ class SkinModel:
                  threshold=np.array(self.threshold))
 
     @classmethod
-    def load(cls, path: str | Path) -> "SkinModel":
+    def load(cls, path: str | Path) -> SkinModel:
         file = Path(path)
         try:
             data = np.load(file)

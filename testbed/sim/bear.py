@@ -31,8 +31,9 @@ this module only moves it, and reports what physically happened (`outcome`).
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Callable, Iterator
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pybullet as p
@@ -171,7 +172,7 @@ class PawTrack(Motion):
     at the start (warm-started IK every 1/60 s of the path) and played back with their
     velocities, so the paw moves in straight minimum-jerk lines like the human's palm."""
 
-    bear: "BearRobot"
+    bear: BearRobot
     side: str
     build: Callable[[np.ndarray], Callable[[float], np.ndarray]]
     duration: float
@@ -228,7 +229,7 @@ class BearOutcome:
 
 @dataclass
 class BearRobot:
-    world: "World"
+    world: World
     body: Body
     rng: np.random.Generator
     targets: JointTargets = field(default_factory=JointTargets)

@@ -9,7 +9,8 @@ the human's seeded `Variation`, so DTW recognition sees time-warped, scaled vers
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Iterator
+from collections.abc import Iterator
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -26,7 +27,7 @@ UPRIGHT_PITCH = -1.45
 WAVE_HZ = 1.5
 
 
-def perform(human: "SimulatedHuman", behaviour: str, obj: Body) -> Iterator[Motion]:
+def perform(human: SimulatedHuman, behaviour: str, obj: Body) -> Iterator[Motion]:
     hand = human.hand
     if hand.held is not None and not (hand.held is obj and behaviour in ("Re", "Th", "Gr")):
         yield from _set_down(human, hand.held)
@@ -37,7 +38,7 @@ def perform(human: "SimulatedHuman", behaviour: str, obj: Body) -> Iterator[Moti
         yield from _rest_all(human, behaviour)
 
 
-def _rest_all(human: "SimulatedHuman", behaviour: str) -> Iterator[Motion]:
+def _rest_all(human: SimulatedHuman, behaviour: str) -> Iterator[Motion]:
     moves = []
     for side, hand in human.hands.items():
         rest = human.world.task.human.rest[side]
@@ -53,7 +54,7 @@ def _top(obj: Body) -> tuple[np.ndarray, np.ndarray]:
     return (lo + hi) / 2, hi
 
 
-def _set_down(human: "SimulatedHuman", prop: Body) -> Iterator[Motion]:
+def _set_down(human: SimulatedHuman, prop: Body) -> Iterator[Motion]:
     """Put what the hand holds down where it is (before another behaviour)."""
     hand = human.hand
     pos = np.array(prop.pose().position)
@@ -67,7 +68,7 @@ def _set_down(human: "SimulatedHuman", prop: Body) -> Iterator[Motion]:
     yield Do(lambda: hand.restore_contacts(prop))
 
 
-def _wave(human: "SimulatedHuman", obj: Body, sides, phase) -> Iterator[Motion]:
+def _wave(human: SimulatedHuman, obj: Body, sides, phase) -> Iterator[Motion]:
     v = human.variation
     centre, hi = _top(obj)
     table = human.world.task.table.height

@@ -24,7 +24,7 @@ class Body:
     _base_inertial: tuple | None = field(default=None, repr=False)
 
     @classmethod
-    def wrap(cls, name: str, uid: int, client: int) -> "Body":
+    def wrap(cls, name: str, uid: int, client: int) -> Body:
         body = cls(name, uid, client)
         base = p.getBodyInfo(uid, physicsClientId=client)[0].decode()
         body.links[base] = -1
@@ -127,7 +127,7 @@ class Body:
         p.changeVisualShape(self.uid, self.link_index(link), rgbaColor=list(rgba), physicsClientId=self.client)
         self.colour_overrides[link] = tuple(float(v) for v in rgba)
 
-    def set_collision_with(self, other: "Body", enable: bool) -> None:
+    def set_collision_with(self, other: Body, enable: bool) -> None:
         """Enable or disable contacts between every link of this body and every link of `other`."""
         for a in self.links.values():
             for b in other.links.values():

@@ -90,8 +90,8 @@ class OverheadCamera:
         near, far = self.spec.near, self.spec.far
         top = near * np.tan(np.radians(self.spec.fov) / 2)
         right = top * sw / sh
-        x = lambda u: -right + 2 * right * u / sw  # noqa: E731
-        y = lambda v: top - 2 * top * v / sh  # noqa: E731
+        x = lambda u: -right + 2 * right * u / sw
+        y = lambda v: top - 2 * top * v / sh
         projection = p.computeProjectionMatrix(x(u0), x(u0 + w), y(v0 + h), y(v0), near, far,
                                                physicsClientId=self.client)
         intrinsics = CameraIntrinsics(w, h, self.spec.fov, near, far, tuple(self.view), tuple(projection),

@@ -60,7 +60,7 @@ class SceneDescription:
         return next(b for b in self.bodies if b.name == name)
 
 
-def describe(world: "World") -> SceneDescription:
+def describe(world: World) -> SceneDescription:
     bodies = []
     for name, body in world.bodies.items():
         names = {index: link for link, index in body.links.items()}

@@ -10,8 +10,8 @@ removing it; contacts between the hand and the prop it holds are off while it ho
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numpy as np
 import pybullet as p
@@ -166,7 +166,7 @@ class Hand:
 
     def move(self, goal, duration: float, gesture: str | None = None, arc: float = 0.0,
              phase: Phase | None = None, finger_goal: np.ndarray | None = None,
-             at_half: Callable[[], None] | None = None) -> "Move":
+             at_half: Callable[[], None] | None = None) -> Move:
         """A minimum-jerk move of the drive to `goal` (6 values), optionally lifting by `arc`
         metres at mid-way (a reaching arc) and changing gesture on the way. `at_half` runs
         once, half-way, the moment the gesture becomes the new one: a grip takes hold, or lets
@@ -174,10 +174,10 @@ class Hand:
         return Move(self, np.asarray(goal, float), duration, gesture, arc, phase, finger_goal, at_half)
 
     def shape(self, gesture: str, duration: float, phase: Phase | None = None,
-              finger_goal: np.ndarray | None = None, at_half: Callable[[], None] | None = None) -> "Move":
+              finger_goal: np.ndarray | None = None, at_half: Callable[[], None] | None = None) -> Move:
         return Move(self, None, duration, gesture, 0.0, phase, finger_goal, at_half)
 
-    def follow(self, path: Callable[[float], np.ndarray], duration: float, phase: Phase | None = None) -> "Follow":
+    def follow(self, path: Callable[[float], np.ndarray], duration: float, phase: Phase | None = None) -> Follow:
         """Track an arbitrary drive path `path(t)` for `duration` s (a wave, a throw)."""
         return Follow(self, path, duration, phase)
 

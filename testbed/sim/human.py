@@ -13,15 +13,16 @@ Every run varies in speed, amplitude and timing, drawn from the world's seeded g
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Iterator
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from testbed.errors import BadInput, Problem
 from testbed.sim.bodies import Body
-from testbed.sim.hand import YAW_FORWARD, Hand, palm_down
 from testbed.sim.gestures import gesture_vector
+from testbed.sim.hand import YAW_FORWARD, Hand, palm_down
 from testbed.sim.motion import Do, Motion, Phase, Script, Until, Wait
 from testbed.sim.poses import from_euler, upright, yaw_of
 from testbed.sim.snapshot import Pose
@@ -66,7 +67,7 @@ class Variation:
     aim: tuple[float, float] = (0.0, 0.0)
 
     @classmethod
-    def draw(cls, rng: np.random.Generator, spread: float) -> "Variation":
+    def draw(cls, rng: np.random.Generator, spread: float) -> Variation:
         if spread <= 0:
             return cls()
         return cls(speed=float(rng.uniform(1 - 0.2 * spread, 1 + 0.25 * spread)),
@@ -92,7 +93,7 @@ class ActionRecord:
 
 @dataclass
 class SimulatedHuman:
-    world: "World"
+    world: World
     hands: dict[str, Hand]
     working_side: str
     rng: np.random.Generator

@@ -8,8 +8,8 @@ Every motion is advanced from the world's fixed-rate clock, so scripts are deter
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
-from typing import Callable, Iterator
 
 
 @dataclass(frozen=True)

@@ -8,8 +8,9 @@ constraint. Travel happens at TRAVEL_HEIGHT above the table, so nothing on it is
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Iterator
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pybullet as p
@@ -37,7 +38,7 @@ REACH = 0.80  # m from the base axis
 
 @dataclass
 class CartesianMove(Motion):
-    robot: "RobotArm"
+    robot: RobotArm
     goal: np.ndarray
     yaw: float
     duration: float
@@ -58,7 +59,7 @@ class CartesianMove(Motion):
 
 @dataclass
 class RobotArm:
-    world: "World"
+    world: World
     body: Body
     rng: np.random.Generator
     targets: JointTargets = field(default_factory=JointTargets)

@@ -16,7 +16,7 @@ class Pose:
     position: tuple[float, float, float]
     orientation: tuple[float, float, float, float]  # x, y, z, w
 
-    def distance(self, other: "Pose") -> float:
+    def distance(self, other: Pose) -> float:
         return float(np.linalg.norm(np.subtract(self.position, other.position)))
 
 

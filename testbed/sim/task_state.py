@@ -19,7 +19,7 @@ if TYPE_CHECKING:  # pragma: no cover
 OFF_TABLE_DROP = 0.05
 
 
-def read_task_state(world: "World") -> TaskState:
+def read_task_state(world: World) -> TaskState:
     task = world.task
     holding = world.human.holding()
     held_props = {prop for prop in holding.values() if prop}
@@ -53,7 +53,7 @@ def read_task_state(world: "World") -> TaskState:
                      spoon_loaded=any(world.containers.loaded.values()))
 
 
-def _stack(world: "World", areas: dict[str, str], positions: dict[str, np.ndarray]) -> tuple[str, ...]:
+def _stack(world: World, areas: dict[str, str], positions: dict[str, np.ndarray]) -> tuple[str, ...]:
     """The tower of stackable props in the inside area, bottom to top.
 
     A prop rests on another when it is centred within 60 % of a side above it and one side

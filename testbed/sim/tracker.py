@@ -20,8 +20,9 @@ doing; deciding that is the perceiver's job (testbed/hbkn/motion.py, segment.py)
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Mapping, Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -56,7 +57,7 @@ class MarkerTracker:
     hands out the samples taken since the last call, oldest first.
     """
 
-    world: "World"
+    world: World
     markers: Mapping[str, tuple[str, str]]
     rate_hz: float = RATE_HZ
     noise: float = NOISE
@@ -69,9 +70,9 @@ class MarkerTracker:
     _running: bool = False
 
     @classmethod
-    def attach(cls, world: "World", objects: Sequence[str] | None = None, *, rate_hz: float = RATE_HZ,
+    def attach(cls, world: World, objects: Sequence[str] | None = None, *, rate_hz: float = RATE_HZ,
                noise: float = NOISE, dropout: float = DROPOUT, burst: float = BURST,
-               seed: int | None = None) -> "MarkerTracker":
+               seed: int | None = None) -> MarkerTracker:
         """A tracker on both palms and on `objects` (default: every prop), sampling from now.
 
         The noise stream is seeded from `seed` (default: the world's seed), apart from the

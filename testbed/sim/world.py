@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import heapq
 from collections import deque
-from itertools import count
 from dataclasses import dataclass
+from itertools import count
 from pathlib import Path
 
 import numpy as np
@@ -29,8 +29,8 @@ from testbed.sim.robot import RobotArm
 from testbed.sim.snapshot import BodyState, CameraFrame, Snapshot, TaskState
 from testbed.sim.task_state import read_task_state
 from testbed.tasks.loader import load_task, resolve_model
-from testbed.tasks.urdf_extent import UrdfError, urdf_extent
 from testbed.tasks.spec import NAMED_COLOURS, Task
+from testbed.tasks.urdf_extent import UrdfError, urdf_extent
 
 PHYSICS_HZ = 240
 DT = 1.0 / PHYSICS_HZ
@@ -53,7 +53,7 @@ class RobotAssist:
     to: str
 
     @classmethod
-    def for_action(cls, task: Task, name: str) -> "RobotAssist":
+    def for_action(cls, task: Task, name: str) -> RobotAssist:
         """The arm's move that does the task action `name`: a `place` action's target to its
         place, a `remove` action's target back home (BadInput for other actions)."""
         action = task.actions.get(" ".join(name.split()))
@@ -110,7 +110,7 @@ class World:
     # ------------------------------------------------------------------ building
 
     @classmethod
-    def build(cls, task: Task | str | Path, seed: int = 0) -> "World":
+    def build(cls, task: Task | str | Path, seed: int = 0) -> World:
         """Validate (if given a name or path), load every body, let the props settle."""
         if not isinstance(task, Task):
             task = load_task(task)
@@ -140,7 +140,7 @@ class World:
             p.disconnect(self.client)
         self.client = None
 
-    def __enter__(self) -> "World":
+    def __enter__(self) -> World:
         return self
 
     def __exit__(self, *exc) -> None:

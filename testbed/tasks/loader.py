@@ -20,8 +20,18 @@ from pydantic import TypeAdapter, ValidationError
 from testbed.errors import BadInput, Problem
 from testbed.paths import URDF_DIR, tasks_dir
 from testbed.tasks.spec import (
-    BEHAVIOURS, MOTIONS, NAMED_COLOURS, Action, ActionSpec, AreasSpec, CameraSpec, HumanSpec,
-    PropSpec, TableSpec, Task, TaskFile,
+    BEHAVIOURS,
+    MOTIONS,
+    NAMED_COLOURS,
+    Action,
+    ActionSpec,
+    AreasSpec,
+    CameraSpec,
+    HumanSpec,
+    PropSpec,
+    TableSpec,
+    Task,
+    TaskFile,
 )
 from testbed.tasks.urdf_extent import UrdfError, urdf_extent
 

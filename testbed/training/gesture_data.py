@@ -27,9 +27,8 @@ from testbed.perception.hands import table_region, window_for, working_hand
 from testbed.perception.images import grey_world_gains
 from testbed.perception.skin import SkinModel, skin_samples
 from testbed.sim.camera import Light
-from testbed.sim.gestures import gesture_vector
+from testbed.sim.gestures import HAND_JOINTS, gesture_vector
 from testbed.sim.hand import DRIVE_JOINTS, YAW_FORWARD
-from testbed.sim.gestures import HAND_JOINTS
 from testbed.sim.poses import compose
 from testbed.sim.world import World
 from testbed.tasks.loader import load_task

@@ -28,7 +28,7 @@ class Dataset:
     missing: int  # samples where the pipeline found no hand
 
     @classmethod
-    def from_samples(cls, samples) -> "Dataset":
+    def from_samples(cls, samples) -> Dataset:
         kept = [s for s in samples if s.crop is not None]
         crops = np.array([s.crop for s in kept], dtype=np.float32).reshape(-1, 50, 50)
         return cls(crops, np.array([s.label for s in kept], dtype=np.int64), len(samples) - len(kept))

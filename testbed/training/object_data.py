@@ -9,7 +9,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from testbed.perception.objects import CONTENTS, AppearanceModel, SceneGeometry, calibrate_appearance, content_colour
+from testbed.perception.objects import (
+    CONTENTS,
+    AppearanceModel,
+    SceneGeometry,
+    calibrate_appearance,
+    content_colour,
+)
 from testbed.sim.world import World
 
 

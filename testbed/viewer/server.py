@@ -19,11 +19,27 @@ import viser
 
 from testbed.errors import BadInput, Problem
 from testbed.sim.description import SceneDescription
-from testbed.viewer.panels import AssistPanel, CameraPanel, Panel, StatusPanel, SuggestionPanel
+from testbed.viewer.panels import (
+    AssistPanel,
+    CameraPanel,
+    Panel,
+    StatusPanel,
+    SuggestionPanel,
+)
 from testbed.viewer.scene_mirror import SceneMirror
 from testbed.viewer.state import (
-    SPEED_RANGE, ApproveAssist, ChooseTask, Command, DoHumanAction, Pause, Play, RejectAssist, Reset,
-    SetSpeed, Step, ViewState,
+    SPEED_RANGE,
+    ApproveAssist,
+    ChooseTask,
+    Command,
+    DoHumanAction,
+    Pause,
+    Play,
+    RejectAssist,
+    Reset,
+    SetSpeed,
+    Step,
+    ViewState,
 )
 
 PUSH_HZ = 30.0

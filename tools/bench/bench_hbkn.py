@@ -31,10 +31,10 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
-from testbed.hbkn import synthetic  # noqa: E402
-from testbed.hbkn.constants import BEHAVIOURS  # noqa: E402
-from testbed.hbkn.dtw import DTWRecognizer, Template, dtaidistance_available  # noqa: E402
-from testbed.hbkn.reading import (  # noqa: E402
+from testbed.hbkn import synthetic
+from testbed.hbkn.constants import BEHAVIOURS
+from testbed.hbkn.dtw import DTWRecognizer, Template, dtaidistance_available
+from testbed.hbkn.reading import (
     LearningSession,
     infer_intent_from_hbkn,
     parse_action,
