@@ -24,7 +24,7 @@ class ProbeRecord:
     positions: dict[str, tuple] = field(default_factory=dict)
     orientations: dict[str, tuple] = field(default_factory=dict)
     messages: int = 0
-    pose_updates: int = 0
+    pose_updates: int = 0  # position or orientation messages for a scene node
     bytes: int = 0
     types: dict[str, int] = field(default_factory=dict)
 
@@ -90,6 +90,7 @@ class ViserProbe:
                         rec.pose_updates += 1
                     elif key == "wxyz":
                         rec.orientations[name] = tuple(value)
+                        rec.pose_updates += 1
 
     def snapshot(self) -> ProbeRecord:
         with self._lock:

@@ -39,6 +39,7 @@ def _qmul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 _CONJ = np.array([1.0, -1.0, -1.0, -1.0])
+_ORIGIN, _NO_TURN = (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0)  # a body's root node: the world frame
 
 
 def relative(parent_pos, parent_wxyz, child_pos, child_wxyz) -> tuple[np.ndarray, np.ndarray]:
@@ -94,41 +95,51 @@ class SceneMirror:
 
     def _gather(self, snapshot: Snapshot):
         """World poses of every mirrored link and of its parent node, as arrays."""
-        keys, child, parent = [], [], []
-        identity = ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0))
+        keys, cp, cq, pp, pq = [], [], [], [], []
         for key in self.frames:
             body = snapshot.bodies.get(key[0])
             if body is None or key[1] not in body.links:
                 continue
-            link = body.links[key[1]]
-            up = self.parents[key]
+            link, up = body.links[key[1]], self.parents[key]
             keys.append(key)
-            child.append((*link.position, *link.orientation))
-            parent.append((*body.links[up].position, *body.links[up].orientation) if up else
-                          (*identity[0], *identity[1]))
-        child, parent = np.array(child, float), np.array(parent, float)
+            cp.append(link.position)
+            cq.append(link.orientation)
+            if up:
+                pp.append(body.links[up].position)
+                pq.append(body.links[up].orientation)
+            else:
+                pp.append(_ORIGIN)
+                pq.append(_NO_TURN)
         xyzw_to_wxyz = [3, 0, 1, 2]
-        return keys, parent[:, :3], parent[:, 3:][:, xyzw_to_wxyz], child[:, :3], child[:, 3:][:, xyzw_to_wxyz]
+        return (keys, np.array(pp, float), np.array(pq, float)[:, xyzw_to_wxyz],
+                np.array(cp, float), np.array(cq, float)[:, xyzw_to_wxyz])
 
     def update(self, snapshot: Snapshot, appearance: dict | None = None) -> int:
-        """Push the relative poses that changed (and re-colour recoloured links)."""
+        """Push the relative poses that changed (and re-colour recoloured links): a node's
+        position when it moved, its orientation when it turned, each only then."""
         keys, pp, pq, cp, cq = self._gather(snapshot)
         if not keys:
             return 0
         pos, quat = relative(pp, pq, cp, cq)
-        last_pos = np.array([self.sent[k][0] if k in self.sent else np.full(3, np.inf) for k in keys])
-        last_quat = np.array([self.sent[k][1] if k in self.sent else np.full(4, np.inf) for k in keys])
-        moved = (np.abs(pos - last_pos).max(axis=1) >= POSITION_EPS) | (np.abs(quat - last_quat).max(axis=1) >= ANGLE_EPS)
-        changed = [(keys[i], pos[i].copy(), quat[i].copy()) for i in np.flatnonzero(moved)]
+        never = (np.full(3, np.inf), np.full(4, np.inf))
+        last = [self.sent.get(k, never) for k in keys]
+        moved = np.abs(pos - np.array([s[0] for s in last])).max(axis=1) >= POSITION_EPS
+        turned = np.abs(quat - np.array([s[1] for s in last])).max(axis=1) >= ANGLE_EPS
+        changed = np.flatnonzero(moved | turned)
         recolour = [(key, tuple(rgba)) for key, rgba in (appearance or {}).items()
                     if key in self.frames and self.colours.get(key) != tuple(rgba)]
-        if not changed and not recolour:
+        if not len(changed) and not recolour:
             return 0
         with self.server.atomic():
-            for key, p, q in changed:
+            for i in changed:
+                key, (p, q) = keys[i], last[i]
                 handle = self.frames[key]
-                handle.position = p
-                handle.wxyz = q
+                if moved[i]:
+                    p = pos[i].copy()
+                    handle.position = p
+                if turned[i]:
+                    q = quat[i].copy()
+                    handle.wxyz = q
                 self.sent[key] = (p, q)
             for key, rgba in recolour:
                 self.meshes[key].remove()

@@ -5,7 +5,7 @@ Clients are headless viser probes (testbed/viewer/probe.py) in a separate proces
 browsers would be: they receive exactly what a browser would, and their decoding does not
 share the loop's interpreter. The scene is the full tabletop with the main job's script.
 
-    python tools/bench/bench_viewer.py [--seconds 6] [--ticks 200]
+    python tools/bench/bench_viewer.py [--seconds 6] [--ticks 400] [--rounds 8]
 """
 
 from __future__ import annotations
@@ -80,13 +80,14 @@ def loop_rate(ticks: int, rounds: int = 4) -> dict:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=6.0)
-    parser.add_argument("--ticks", type=int, default=200)
+    parser.add_argument("--ticks", type=int, default=400)
+    parser.add_argument("--rounds", type=int, default=8)
     args = parser.parse_args()
     with contextlib.redirect_stdout(sys.stderr):
         result = {"benchmark": "viewer",
                   "machine": describe_machine(),
                   "delivery": [delivery(n, args.seconds) for n in (1, 10)],
-                  "loop": loop_rate(args.ticks)}
+                  "loop": loop_rate(args.ticks, args.rounds)}
     print(json.dumps(result, indent=1))
 
 
