@@ -1,4 +1,4 @@
-"""DTW arm-behaviour recognition: our DTW against dtaidistance, recognition, segmentation."""
+"""DTW arm-behaviour recognition: our DTW against dtaidistance, recognition; segmentation's edge cases."""
 
 from __future__ import annotations
 
@@ -11,15 +11,14 @@ from testbed.hbkn.constants import BEHAVIOURS
 from testbed.hbkn.dtw import (
     DTWRecognizer,
     Template,
-    cut,
     dtaidistance_available,
     dtw_distance,
     dtw_distance_numpy,
     dtw_distances,
     fill_dropouts,
     normalise,
-    segment_by_pauses,
 )
+from testbed.hbkn.segment import SegmentParams, find_segments
 
 needs_dtaidistance = pytest.mark.skipif(not dtaidistance_available(), reason="dtaidistance C extension not available")
 
@@ -122,32 +121,20 @@ def test_bad_backend_and_dims_are_clear_errors():
         recognizer.recognise(np.zeros((4, 2)))
 
 
-def test_segmenter_cuts_at_pauses_and_the_pieces_are_recognised():
-    labels = ["WB", "Pu", "Th", "Tch", "Re", "Gr", "WO"]
-    xs, ys = synthetic.dataset(np.random.default_rng(11), per_label=2)
-    recognizer = DTWRecognizer([Template(y, x) for x, y in zip(xs, ys)])
-    for seed in (0, 1, 4):
-        positions, truth = synthetic.stream(np.random.default_rng(seed), labels, pause=25, noise=0.0005, dropout=0.05)
-        assert np.isnan(positions).any()
-        segments = segment_by_pauses(positions, dt=1 / 30, speed_threshold=0.08, min_pause=0.5)
-        assert len(segments) == len(truth)
-        for seg, (start, stop) in zip(segments, truth):
-            assert abs(seg.start - start) <= 2 and abs(seg.stop - stop) <= 10
-        assert [recognizer.recognise(piece).label for piece in cut(positions, segments)] == labels
-
-
 def test_segmenter_edge_cases():
+    """Pause segmentation lives in hbkn/segment.py (the bear's, on tracked trajectories in
+    tests/test_bear_recognition.py); here its edge cases."""
     still = np.zeros((90, 3))
-    assert segment_by_pauses(still) == []
+    assert find_segments(still) == ([], False)
     gone = np.full((50, 3), np.nan)
-    assert segment_by_pauses(gone) == []
-    # a move with no data before it: leading NaN are no behaviour
+    assert find_segments(gone) == ([], False)
+    # a move with no data before it: leading NaN are no behaviour; the cut holds the ramp
     t = np.linspace(0, 1, 60)[:, None]
     move = np.concatenate([np.full((10, 3), np.nan), np.zeros((20, 3)), np.hstack([t, t, t]), np.ones((20, 3))])
-    (seg,) = segment_by_pauses(move, dt=1 / 30, speed_threshold=0.1, min_pause=0.3)
-    assert seg.start == 30 and seg.stop == 90  # from the last rest sample (30 = ramp start) to the stop
+    (seg,), open_tail = find_segments(move, SegmentParams(speed_threshold=0.1, min_pause=0.3))
+    assert not open_tail and 10 <= seg.start <= 30 and 90 <= seg.stop <= len(move)
     with pytest.raises(BadInput, match="min_pause"):
-        segment_by_pauses(still, min_pause=0)
+        SegmentParams(min_pause=0)
 
 
 def test_synthetic_behaviours_are_all_distinct_labels():

@@ -68,37 +68,3 @@ def dataset(rng: np.random.Generator, per_label: int, labels=BEHAVIOURS, **kwarg
             xs.append(sample(label, rng, **kwargs))
             ys.append(label)
     return xs, ys
-
-
-def stream(
-    rng: np.random.Generator,
-    labels,
-    pause: int = 20,
-    noise: float = 0.002,
-    dropout: float = 0.0,
-) -> tuple[np.ndarray, list[tuple[int, int]]]:
-    """A continuous hand trajectory performing `labels` one after another, holding still for
-    `pause` samples before, between and after them. Returns the positions (with a fraction
-    `dropout` of isolated samples set to NaN, never the first or last) and the true
-    [start, stop) sample range of each behaviour.
-    """
-    pieces, truth = [], []
-    here = np.zeros(3)
-    t = 0
-    for label in labels:
-        hold = np.repeat(here[None], pause, axis=0)
-        pieces.append(hold)
-        t += pause
-        move = sample(label, rng, noise=0.0, offset=0.0)
-        move = move - move[0] + here
-        pieces.append(move[1:])
-        truth.append((t - 1, t + len(move) - 1))
-        t += len(move) - 1
-        here = move[-1]
-    pieces.append(np.repeat(here[None], pause, axis=0))
-    positions = np.concatenate(pieces) + noise * rng.standard_normal((t + pause, 3))
-    if dropout > 0:
-        holes = rng.random(len(positions)) < dropout
-        holes[[0, -1]] = False
-        positions[holes] = np.nan
-    return positions, truth
