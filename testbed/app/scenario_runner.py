@@ -6,7 +6,8 @@ with the step's `expect` (and, where the step says, whether it is shown as a cor
 Nothing here reads the simulator's ground truth to make the suggestion: it is what the
 intention agent says from the camera frames. Each step's result also says which state
 perception read and which the simulator is in (the model's predicates on its ground truth),
-so that a failed step tells a misread from a model that suggests the wrong thing.
+so that a failed step tells a misread from a model that suggests the wrong thing, and how long
+the suggestion lagged the scene (`suggestion_log.py`).
 """
 
 from __future__ import annotations
@@ -15,10 +16,11 @@ import time
 from dataclasses import asdict, dataclass
 from xml.etree import ElementTree as ET
 
-from testbed.app.headless import Headless
+from testbed.app.headless import SETTLE_SECONDS, Headless
 from testbed.app.intent_agent import IntentAgent, ReadingNoise
 from testbed.app.perception_agent import PerceptionAgent
 from testbed.app.readings import reading_from_truth
+from testbed.app.suggestion_log import SuggestionLog
 from testbed.errors import BadInput
 from testbed.sim.world import RobotAssist
 from testbed.tasks.scenario import Scenario
@@ -38,6 +40,8 @@ class StepResult:
     message: str = ""
     state: str | None = None  # the state perception read (the model's), after the step
     true_state: str | None = None  # the simulator's, read through the same predicates (for scoring)
+    lag_s: float | None = None  # simulated s from the scene's change until the suggestion settled
+    latency_ms: float | None = None  # median wall ms per frame from the frame to its suggestion (this machine)
 
 
 @dataclass(frozen=True)
@@ -50,6 +54,8 @@ class ScenarioResult:
     noise: float
     steps: tuple[StepResult, ...]
     seconds: float
+    frames: int = 0  # camera frames the intention model read
+    corrupted: int = 0  # of which perception noise replaced this many readings
 
     @property
     def passed(self) -> bool:
@@ -58,7 +64,8 @@ class ScenarioResult:
     def to_dict(self) -> dict:
         return {"scenario": self.name, "file": self.path, "task": self.task, "seed": self.seed,
                 "method": self.method, "noise": self.noise, "passed": self.passed,
-                "seconds": round(self.seconds, 2), "steps": [asdict(s) for s in self.steps]}
+                "seconds": round(self.seconds, 2), "frames": self.frames, "corrupted": self.corrupted,
+                "steps": [asdict(s) for s in self.steps]}
 
     def junit(self) -> ET.Element:
         suite = ET.Element("testsuite", name=f"scenario {self.name}", tests=str(len(self.steps)),
@@ -89,16 +96,21 @@ def run_scenario(scenario: Scenario, method: str = "irl", noise: float = 0.0, no
     started = time.perf_counter()
     perception = perception or PerceptionAgent()
     intent = IntentAgent(perception, method, ReadingNoise(noise, noise_seed) if noise > 0 else None)
+    log = SuggestionLog(intent)
     results = []
-    with Headless(scenario.task, scenario.seed, [perception, intent]) as run:
+    with Headless(scenario.task, scenario.seed, log.around([perception, intent])) as run:
         run.advance(0.6)
         for k, step in enumerate(scenario.steps):
             message = ""
+            begin, acted = log.mark() if k else 0, run.world.time  # the first step also sees the start
             try:
                 if step.human:
-                    run.perform(step.human)
+                    run.perform(step.human, settle=0.0)
                 elif step.robot:
-                    run.perform(RobotAssist.for_action(run.world.task, step.robot))
+                    run.perform(RobotAssist.for_action(run.world.task, step.robot), settle=0.0)
+                if step.human or step.robot:
+                    acted = run.world.time
+                    run.advance(SETTLE_SECONDS)
             except BadInput as err:
                 message = f"refused: {err.message}"
             s = intent.current()
@@ -113,9 +125,11 @@ def run_scenario(scenario: Scenario, method: str = "irl", noise: float = 0.0, no
             if not ok and state != truth:
                 message += f" (perception read state {state}; the scene is in {truth})"
             result = StepResult(k, step.human, step.robot, step.expect, suggested, s.text if s else None,
-                                correction, step.correction, ok, message, state, truth)
+                                correction, step.correction, ok, message, state, truth,
+                                log.lag_s(begin, acted), log.latency_ms(begin))
             results.append(result)
             if on_step is not None:
                 on_step(result)
     return ScenarioResult(scenario.name, scenario.path, scenario.task.name, scenario.seed, method, noise,
-                          tuple(results), time.perf_counter() - started)
+                          tuple(results), time.perf_counter() - started, len(log.entries),
+                          intent.noise.corrupted if intent.noise is not None else 0)

@@ -28,6 +28,7 @@ VERBS = {
     "render": "write one overhead camera frame of a task's scene",
     "run": "the main job: the full tabletop scene, live in the browser",
     "scenario": "run scripted scenarios in the real scene, headless",
+    "sweep": "scenarios over seeds and perception noise: pass rates, on Ray or here",
     "task": "author a task: new, validate, record, compile, diagram, preview",
     "view": "serve a task's live scene to browsers (viser)",
 }

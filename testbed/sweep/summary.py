@@ -1,0 +1,104 @@
+"""A sweep's rows summed up: the pass rate per scenario and noise level, with its 95 % interval.
+
+The interval is Wilson's score interval for a binomial proportion (Wilson 1927; Agresti &
+Coull 1998 compare it with the others): with k passes of n runs and z = 1.96,
+
+    (k + z^2/2) / (n + z^2)  +-  z / (n + z^2) * sqrt(k (n - k) / n + z^2 / 4),
+
+which stays inside [0, 1] and is not empty at 0 or n passes (20 of 20 gives [0.839, 1]),
+where the normal approximation says [1, 1]. Runs that did not finish (an error) are counted
+apart and left out of the rate: they say nothing about the suggestions.
+"""
+
+from __future__ import annotations
+
+import math
+import statistics
+from collections import Counter
+from dataclasses import asdict, dataclass
+from pathlib import PurePosixPath
+
+Z95 = 1.959963984540054
+
+
+def wilson(passed: int, runs: int, z: float = Z95) -> tuple[float, float]:
+    """The Wilson score interval of passed / runs (0, 1 when there are no runs)."""
+    if runs == 0:
+        return 0.0, 1.0
+    centre = (passed + z * z / 2) / (runs + z * z)
+    half = z / (runs + z * z) * math.sqrt(passed * (runs - passed) / runs + z * z / 4)
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def label(file: str) -> str:
+    """`cube_stacking/fig10` for tasks/cube_stacking/scenarios/fig10.yaml, else the file's stem."""
+    path = PurePosixPath(file)
+    if path.parent.name == "scenarios" and path.parent.parent.name:
+        return f"{path.parent.parent.name}/{path.stem}"
+    return path.stem
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One scenario at one noise level."""
+
+    scenario: str
+    file: str
+    noise: float
+    runs: int  # finished runs
+    passed: int
+    errors: int
+    rate: float | None
+    low: float
+    high: float
+    first_failure: str | None  # the commonest first failing step, "step 2: suggested X, not Y (n times)"
+    latency_ms: float | None  # median over the runs' steps, wall ms from a frame to its suggestion
+    lag_s: float | None  # mean over the runs' steps, simulated s from the scene's change to the suggestion
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def summarise(rows: list[dict]) -> list[Cell]:
+    """One Cell per (file, noise), in file order of first appearance, noise ascending."""
+    groups: dict[tuple[str, float], list[dict]] = {}
+    for row in rows:
+        groups.setdefault((row["file"], float(row["noise"])), []).append(row)
+    order = list(dict.fromkeys(r["file"] for r in rows))
+    cells = []
+    for (file, noise), group in sorted(groups.items(), key=lambda kv: (order.index(kv[0][0]), kv[0][1])):
+        finished = [r for r in group if not r.get("error")]
+        passed = sum(bool(r["passed"]) for r in finished)
+        low, high = wilson(passed, len(finished))
+        failures = Counter(_failure(r["first_failure"]) for r in finished if r["first_failure"])
+        common = None
+        if failures:
+            text, count = failures.most_common(1)[0]
+            common = f"{text} ({count} of {len(finished) - passed})"
+        latencies = [ms for r in finished for ms in (r.get("run") or {}).get("latency_ms") or [] if ms is not None]
+        lags = [s for r in finished for s in r.get("lag_s") or [] if s is not None]
+        cells.append(Cell(label(file), file, noise, len(finished), passed, len(group) - len(finished),
+                          passed / len(finished) if finished else None, low, high, common,
+                          round(statistics.median(latencies), 1) if latencies else None,
+                          round(statistics.fmean(lags), 3) if lags else None))
+    return cells
+
+
+def _failure(first: dict) -> str:
+    return f"step {first['step']}: suggested {first['suggested']!r}, not {first['expected']!r}" \
+        if first.get("expected") is not None else f"step {first['step']}: {first['message']}"
+
+
+def table(cells: list[Cell]) -> list[str]:
+    """The summary as lines of a fixed-width table."""
+    width = max([len("scenario"), *(len(c.scenario) for c in cells)])
+    lines = [f"{'scenario':<{width}}  noise  runs  pass  rate    95 % interval  errors  lag s  "
+             f"latency ms  commonest first failure"]
+    for c in cells:
+        rate = "  -  " if c.rate is None else f"{100 * c.rate:5.1f}"
+        interval = f"[{100 * c.low:5.1f}, {100 * c.high:5.1f}]"
+        lag = "  -  " if c.lag_s is None else f"{c.lag_s:5.2f}"
+        latency = "     -    " if c.latency_ms is None else f"{c.latency_ms:10.1f}"
+        lines.append(f"{c.scenario:<{width}}  {c.noise:5.2f}  {c.runs:4d}  {c.passed:4d}  {rate} %  {interval}  "
+                     f"{c.errors:6d}  {lag}  {latency}  {c.first_failure or '-'}")
+    return lines
