@@ -54,3 +54,19 @@ def learned_toys(tmp_path: Path):
         session.perceive_all(seq)
         store.save(session.hbkn, "p1", obj)
     return store
+
+
+@pytest.fixture(scope="session")
+def local_ray():
+    """One local Ray for the session, with 2 CPUs (as CI has), on the loopback address only
+    (`testbed.batch.ray_pool`): the Ray backend uses it as it finds it."""
+    import logging
+    import os
+
+    os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")  # before Ray is imported
+    import ray
+
+    ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False,
+             logging_level=logging.WARNING, object_store_memory=256 * 1024 * 1024)
+    yield ray
+    ray.shutdown()

@@ -2,7 +2,7 @@
 
     testbed task new NAME [--from TASK] [--dir DIR]          # a folder that already validates
     testbed task validate PATH [--physical [--trials N]]     # every problem, in three stages
-    testbed task record PATH [--trials 100] [--jobs N]       # the demonstrations, in the scene
+    testbed task record PATH [--trials 100] [--jobs N] [--backend serial|processes|ray [--ray-address ADDR]]
     testbed task compile PATH [--source auto|recorded|symbolic] [--force]
     testbed task diagram PATH --out FILE.svg|.png             # IRL and frequency side by side
     testbed task preview PATH [--out FILE.png] [--view]       # the overhead camera; the browser
@@ -49,7 +49,12 @@ def register(subparsers) -> None:
     p = sub.add_parser("record", help="record the demonstrations in the scene, through perception")
     p.add_argument("path", help="a task name, folder or file")
     p.add_argument("--trials", type=int, default=None, help="trials per demonstration (default: the model's, 100)")
-    p.add_argument("--jobs", type=int, default=1, help="trials side by side in worker processes")
+    p.add_argument("--jobs", type=int, default=None,
+                   help="trials side by side in worker processes (default 1; with ray: the cluster's CPUs)")
+    p.add_argument("--backend", choices=("serial", "processes", "ray"), default=None,
+                   help="where trials run (testbed sweep's backends; default: --jobs worker processes)")
+    p.add_argument("--ray-address", default=None, metavar="ADDR",
+                   help="with --backend ray: join this running cluster (HOST:PORT of its head); default: a local Ray")
     p.add_argument("--demonstration", action="append", default=None,
                    help="record only this demonstration (repeatable; default: all)")
     p.add_argument("--seed", type=int, default=0, help="the demonstrator's seed; trial k's world gets seed + k")
@@ -127,11 +132,13 @@ def _record(args: argparse.Namespace) -> int:
     from testbed.intent.task_model import models_of
     from testbed.tasks.loader import load_task
 
-    _positive(args.jobs, "--jobs")
+    if args.jobs is not None:
+        _positive(args.jobs, "--jobs")
     if args.trials is not None:
         _positive(args.trials, "--trials")
     if args.out is not None and args.out.exists() and not args.out.is_dir():
         raise BadInput("--out", Problem("", "a folder", f"{args.out} is a file"))
+    run, workers = _record_backend(args)
     task = load_task(args.path)
     models = models_of(task)
     wanted = [(m, d) for m in models for d in m.demonstrations
@@ -150,7 +157,7 @@ def _record(args: argparse.Namespace) -> int:
                 bar.n = done
                 bar.set_postfix(failed=failed, left=total - done - failed)
                 bar.refresh()
-            results.append(record(jobs, final, args.jobs, args.force, progress))
+            results.append(record(jobs, final, workers, args.force, progress, run))
     failed = sum(len(r.failed) for r in results)
     lines = []
     for r in results:
@@ -161,8 +168,25 @@ def _record(args: argparse.Namespace) -> int:
     if failed:
         lines.append(f"{failed} trial(s) failed: the finished ones are kept in the .partial.jsonl file; "
                      "run the same command again to retry the rest")
-    emit(args, {"task": task.name, "jobs": args.jobs, "demonstrations": [r.to_dict() for r in results]}, lines)
+    emit(args, {"task": task.name, "jobs": workers, "backend": args.backend, "demonstrations": [r.to_dict() for r in results]}, lines)
     return EXIT_CHECK_FAILED if failed else EXIT_OK
+
+
+def _record_backend(args: argparse.Namespace):
+    """`record`'s executor and worker count: its own processes by default, else a backend of
+    testbed.batch (the same as `testbed sweep`'s; a Ray address is checked at once)."""
+    if args.ray_address is not None and args.backend != "ray":
+        raise BadInput("--ray-address", Problem("", "--backend ray with it", f"--backend {args.backend}"))
+    if args.backend is None:
+        return None, args.jobs or 1
+    from testbed.batch.scheduler import record_runner
+
+    if args.ray_address is not None:
+        from testbed.batch.ray_pool import check_address
+
+        check_address(args.ray_address)
+    workers = args.jobs or (0 if args.backend == "ray" else 1)  # 0: one per CPU of the cluster
+    return record_runner(args.backend, args.ray_address), workers
 
 
 def _compile(args: argparse.Namespace) -> int:
