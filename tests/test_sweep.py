@@ -210,21 +210,26 @@ def _parent(pid: int) -> int:
         return int(f.read().rsplit(")", 1)[1].split()[1])
 
 
+def _descends_from_this_process(pid: int) -> bool:
+    try:
+        while pid > 1:
+            pid = _parent(pid)
+            if pid == os.getpid():
+                return True
+    except (OSError, ValueError, IndexError):
+        pass
+    return False
+
+
 def _ray_worker_running_a_job() -> int | None:
     """A worker of this test's Ray (a descendant of this process: its raylet's child) busy
     with a job (Ray names the process after the task's function)."""
     for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit():
-            continue
         try:
-            if not (entry / "cmdline").read_bytes().startswith(b"ray::call"):
-                continue
-            pid = int(entry.name)
-            while pid > 1:
-                pid = _parent(pid)
-                if pid == os.getpid():
-                    return int(entry.name)
-        except (OSError, ValueError, IndexError):
+            if entry.name.isdigit() and (entry / "cmdline").read_bytes().startswith(b"ray::call") \
+                    and _descends_from_this_process(int(entry.name)):
+                return int(entry.name)
+        except OSError:
             continue
     return None
 
@@ -257,6 +262,19 @@ def test_ray_gives_the_serial_rows_and_a_worker_killed_mid_scene_is_retried(seri
     assert [deterministic(r) for r in rows] == [deterministic(r) for r in serial_rows]  # the file, sorted
     assert (tmp_path / "pass_rate.png").stat().st_size > 1000
     assert json.loads((tmp_path / "summary.json").read_text())[0]["runs"] == 2
+
+
+def test_with_an_address_the_sweep_joins_a_running_cluster(serial_rows, local_ray, tmp_path):
+    """The command line joins the session's Ray (a cluster of one machine, as `ray start
+    --head` makes one) rather than starting a Ray of its own."""
+    gcs = local_ray.get_runtime_context().gcs_address
+    out = cli(SHORT, "--seeds", "1", "--ray-address", gcs, "--out", tmp_path, "--json")
+    assert out.returncode == 0, out.stderr
+    doc = json.loads(out.stdout)
+    assert doc["backend"] == "ray" and doc["ran"] == 1
+    assert doc["cluster"] == {"address": gcs, "nodes": 1, "cpus": 2, "local": False}
+    (row,) = map(json.loads, (tmp_path / "results.jsonl").read_text().splitlines())
+    assert deterministic(row) == next(deterministic(r) for r in serial_rows if (r["seed"], r["noise"]) == (1, 0.0))
 
 
 def test_an_interrupted_sweep_resumed_runs_only_the_jobs_without_a_row(serial_rows, tmp_path):

@@ -123,6 +123,10 @@ class RayPool:
         cpus = int(self.ray.cluster_resources().get("CPU", 1))
         self.capacity = max(1, workers or cpus)
         self.refs: dict[Any, int] = {}
+        #: Where the jobs run: the head's address, the nodes alive and their CPUs.
+        self.cluster = {"address": self.ray.get_runtime_context().gcs_address,
+                        "nodes": sum(bool(n.get("Alive")) for n in self.ray.nodes()), "cpus": cpus,
+                        "local": address is None}  # a Ray started for this run, not a cluster joined
 
     def submit(self, ticket: int, fn: Callable, job: Any) -> None:
         self.refs[self.remote.remote(fn, job)] = ticket

@@ -71,11 +71,19 @@ def run(args: argparse.Namespace) -> int:
     from testbed.sweep.runner import sweep
     from testbed.sweep.summary import table
 
+    pools = []
+
+    def pool():
+        pools.append(make_pool(backend, args.jobs, args.job_timeout, args.ray_address))
+        return pools[-1]
+
     with _bar(len(jobs)) as progress:
-        result = sweep(jobs, out, lambda: make_pool(backend, args.jobs, args.job_timeout, args.ray_address),
-                       args.job_timeout, args.force, args.retry_errors, progress)
+        result = sweep(jobs, out, pool, args.job_timeout, args.force, args.retry_errors, progress)
+    cluster = getattr(pools[0], "cluster", None) if pools else None
+    where = backend if cluster is None else (f"ray ({'a local Ray' if cluster['local'] else 'the cluster'} at "
+                                             f"{cluster['address']}: {cluster['nodes']} node(s), {cluster['cpus']} CPUs)")
     lines = table(result.cells)
-    lines.append(f"{result.jobs} jobs: {result.ran} run on {backend}, {result.kept} kept from {result.results}"
+    lines.append(f"{result.jobs} jobs: {result.ran} run on {where}, {result.kept} kept from {result.results}"
                  f"{f', {result.retried} retried after their worker died' if result.retried else ''}; "
                  f"{result.seconds:.0f} s")
     for row in (r for r in result.rows if r.get("error")):
@@ -83,7 +91,7 @@ def run(args: argparse.Namespace) -> int:
     if result.errors:
         lines.append(f"{result.errors} job(s) did not finish: run again with --retry-errors to retry them")
     lines.append(f"plot: {result.plot}")
-    emit(args, {"backend": backend, **result.to_dict()}, lines)
+    emit(args, {"backend": backend, "cluster": cluster, **result.to_dict()}, lines)
     return EXIT_CHECK_FAILED if result.errors else EXIT_OK
 
 
