@@ -193,3 +193,14 @@ def test_a_ray_address_where_no_ray_head_answers_is_refused_at_once(local_ray):
     # the session's own Ray head passes the same check
     gcs = local_ray.get_runtime_context().gcs_address
     check_address(gcs)
+
+
+def test_the_backends_load_no_scene_and_no_ray_until_asked():
+    code = ("import sys, importlib, pkgutil, testbed.batch as b\n"
+            "[importlib.import_module('testbed.batch.' + m.name) for m in pkgutil.iter_modules(b.__path__)]\n"
+            "print(sorted(m for m in ('torch', 'pybullet', 'viser', 'ray', 'cv2', 'testbed.sim', 'testbed.app',"
+            " 'testbed.sweep') if m in sys.modules))")
+    import subprocess
+
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0 and out.stdout.split("\n")[-2] == "[]", out.stdout + out.stderr

@@ -115,13 +115,14 @@ def connect(address: str | None):
 
 
 class RayPool:
-    """Jobs as Ray tasks; `workers` at a time (default: one per CPU of the cluster)."""
+    """Jobs as Ray tasks; `workers` at a time, at most one per CPU of the cluster (its
+    default): a job handed out starts at once, so its time counts from then."""
 
     def __init__(self, address: str | None = None, workers: int | None = None):
         self.ray, self.started = connect(address)
         self.remote = self.ray.remote(num_cpus=1, max_retries=0)(call)
         cpus = int(self.ray.cluster_resources().get("CPU", 1))
-        self.capacity = max(1, workers or cpus)
+        self.capacity = max(1, min(workers or cpus, cpus))
         self.refs: dict[Any, int] = {}
         #: Where the jobs run: the head's address, the nodes alive and their CPUs.
         self.cluster = {"address": self.ray.get_runtime_context().gcs_address,

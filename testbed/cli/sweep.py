@@ -19,10 +19,9 @@ import argparse
 import sys
 from pathlib import Path
 
+from testbed.batch.scheduler import BACKENDS
 from testbed.cli._common import emit, output_dir
 from testbed.errors import EXIT_CHECK_FAILED, EXIT_OK, BadInput, Problem
-
-BACKENDS = ("serial", "processes", "ray")  # testbed.batch.scheduler.BACKENDS, without importing it
 
 
 def register(subparsers) -> None:
@@ -67,7 +66,7 @@ def run(args: argparse.Namespace) -> int:
         check_address(args.ray_address)  # at once, before any job: Ray's own connect retries for minutes
     out = output_dir(args.out)
 
-    from testbed.batch.scheduler import make_pool
+    from testbed.batch.scheduler import make_pool  # light; the pools import their libraries when made
     from testbed.sweep.runner import sweep
     from testbed.sweep.summary import table
 

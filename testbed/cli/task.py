@@ -17,6 +17,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from testbed.batch.scheduler import BACKENDS
 from testbed.cli._common import emit, output_file
 from testbed.errors import EXIT_CHECK_FAILED, EXIT_OK, BadInput, Problem
 
@@ -51,7 +52,7 @@ def register(subparsers) -> None:
     p.add_argument("--trials", type=int, default=None, help="trials per demonstration (default: the model's, 100)")
     p.add_argument("--jobs", type=int, default=None,
                    help="trials side by side in worker processes (default 1; with ray: the cluster's CPUs)")
-    p.add_argument("--backend", choices=("serial", "processes", "ray"), default=None,
+    p.add_argument("--backend", choices=BACKENDS, default=None,
                    help="where trials run (testbed sweep's backends; default: --jobs worker processes)")
     p.add_argument("--ray-address", default=None, metavar="ADDR",
                    help="with --backend ray: join this running cluster (HOST:PORT of its head); default: a local Ray")
