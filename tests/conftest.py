@@ -61,9 +61,10 @@ def local_ray():
     """One local Ray for the session, with 2 CPUs (as CI has), on the loopback address only
     (`testbed.batch.ray_pool`): the Ray backend uses it as it finds it."""
     import logging
-    import os
 
-    os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")  # before Ray is imported
+    from testbed.batch.ray_pool import local_ray_env
+
+    local_ray_env()  # before Ray is imported
     import ray
 
     ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False,

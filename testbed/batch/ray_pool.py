@@ -10,7 +10,8 @@ cancelled with `force`, which kills its worker process.
 A local Ray (no address) binds to this machine's loopback address only: Ray's switch for
 "no other machine will join" (`RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER=0`, set before Ray is
 imported) makes it use 127.0.0.1 rather than the machine's network address; the same goes for
-joining a cluster whose head is on this machine's loopback. No dashboard is started.
+joining a cluster whose head is on this machine's loopback. No dashboard is started, and a
+local Ray reports no usage statistics (`RAY_USAGE_STATS_ENABLED=0`).
 
 An address is checked before Ray is asked to join it: Ray's own connect retries for minutes
 against a port where no Ray head answers. The head's GCS speaks gRPC, so something must
@@ -36,8 +37,18 @@ CONNECT_TIMEOUT = 5.0
 #: The object store of a local Ray: jobs pass rows and recordings, not images.
 LOCAL_OBJECT_STORE = 256 * 1024 * 1024
 
+#: A Ray on this machine alone: on the loopback address (set before Ray is imported), and
+#: sending no usage statistics anywhere.
+LOCAL_RAY_ENV = {"RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER": "0", "RAY_USAGE_STATS_ENABLED": "0"}
+
 _H2_PREFACE = b"PRI * HTTP/2.0\r\n\r\nSM\r\n\r\n" + bytes([0, 0, 0, 4, 0, 0, 0, 0, 0])  # + empty SETTINGS
 _EXPECTED = "the address of a running Ray head, HOST:PORT as `ray start --head` prints it (or auto)"
+
+
+def local_ray_env() -> None:
+    """Set `LOCAL_RAY_ENV` where the environment does not say otherwise (before importing Ray)."""
+    for name, value in LOCAL_RAY_ENV.items():
+        os.environ.setdefault(name, value)
 
 
 def _bad(got: str) -> BadInput:
@@ -93,7 +104,7 @@ def connect(address: str | None):
         check_address(address)
     where = parse_address(address) if address is not None else None
     if address is None or (where is not None and _is_loopback(where[0])):
-        os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")  # before the import
+        local_ray_env()
     try:
         import ray
     except ImportError:

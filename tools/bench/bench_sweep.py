@@ -53,11 +53,11 @@ class _Timed:
     def __call__(self):
         t0 = time.perf_counter()
         if self.backend == "ray":
-            import os
-
-            os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
             import logging
 
+            from testbed.batch.ray_pool import local_ray_env
+
+            local_ray_env()  # before Ray is imported
             import ray
 
             if not ray.is_initialized():
