@@ -54,3 +54,20 @@ def learned_toys(tmp_path: Path):
         session.perceive_all(seq)
         store.save(session.hbkn, "p1", obj)
     return store
+
+
+@pytest.fixture(scope="session")
+def local_ray():
+    """One local Ray for the session, with 2 CPUs (as CI has), on the loopback address only
+    (`testbed.batch.ray_pool`): the Ray backend uses it as it finds it."""
+    import logging
+
+    from testbed.batch.ray_pool import local_ray_env
+
+    local_ray_env()  # before Ray is imported
+    import ray
+
+    ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False,
+             logging_level=logging.WARNING, object_store_memory=256 * 1024 * 1024)
+    yield ray
+    ray.shutdown()
