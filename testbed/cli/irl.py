@@ -1,6 +1,6 @@
 """`testbed irl`: linear-programming inverse RL (the IRL paper, eq. 4) on an MDP file.
 
-    testbed irl fit MDP.json [--formulation scalable|dense] [--method highs-ipm|...] [--json]
+    testbed irl fit MDP.json [--formulation scalable|dense] [--method clarabel|highs-ipm|...] [--json]
         the reward under which the file's policy is optimal, that policy's margins, ties and
         the degenerate flag (R = 0)
     testbed irl sweep MDP.json [--lambdas 0,0.25,0.65,1] [--json]
@@ -32,7 +32,7 @@ import numpy as np
 
 from testbed.errors import EXIT_CHECK_FAILED, EXIT_OK, BadInput, Problem
 from testbed.intent.constants import LAMBDA, R_MAX
-from testbed.intent.irl import FORMULATIONS, METHODS, fit, lambda_sweep
+from testbed.intent.irl import DEFAULT_METHOD, FORMULATIONS, METHODS, fit, lambda_sweep
 from testbed.intent.mdp import MDP
 
 _KNOWN = {"gamma", "transitions", "policy", "available", "r_max", "l1_penalty", "states", "actions"}
@@ -47,7 +47,7 @@ def register(subparsers) -> None:
     p.add_argument("mdp", type=Path, help="MDP.json (gamma, transitions, policy, ...)")
     p.add_argument("--formulation", choices=FORMULATIONS, default="scalable",
                    help="scalable: V as a variable, sparse (default); dense: the explicit inverse, cvxpy")
-    p.add_argument("--method", choices=METHODS, default="highs-ipm", help="solver of the scalable LP")
+    p.add_argument("--method", choices=METHODS, default=DEFAULT_METHOD, help="solver of the scalable LP")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=_fit)
 

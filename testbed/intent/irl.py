@@ -24,9 +24,13 @@ Two formulations of the same LP, the same optimum (the optimal R need not be uni
   (I - gamma P_a*) V = R+ - R-, with R = R+ - R-, 0 <= R+, R- <= R_max (so ||R||_1 =
   sum R+ + R- at the optimum for lambda > 0), t_s <= (P_a*(s) - P_a(s)) V sparse rows,
   t_s >= 0, and the implied bound |V| <= R_max / (1 - gamma); no dense inverse,
-  O(nnz(P)) constraint entries. Solved by HiGHS through scipy.optimize.linprog
-  ("highs-ipm", the default: interior point + crossover, the fastest at |S| ~ 1000;
-  "highs-ds", dual simplex; "highs", HiGHS's choice) or through cvxpy + HiGHS ("cvxpy").
+  O(nnz(P)) constraint entries. Solved by Clarabel called directly ("clarabel", the
+  default: an interior point method, no modelling layer; 4x HiGHS's interior point on a
+  400-state MDP with 40 successors per pair, README), by HiGHS through scipy.optimize.linprog
+  ("highs-ipm": interior point + crossover, so a vertex of the optimal face; "highs-ds", dual
+  simplex; "highs", HiGHS's choice) or through cvxpy + HiGHS ("cvxpy"). Where the optimal R
+  is not unique the methods may return different optimal R, with the same objective; the
+  task models (learn.py) use "highs-ipm", whose vertex is what their compiled files hold.
 
 After the solve, everything reported is recomputed from R exactly: V by a sparse solve of
 eq. 1, each state's margin min_a (P_a*(s) - P_a(s)) V, the objective, and the greedy policy
@@ -51,14 +55,15 @@ from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
-from scipy.optimize import linprog
 
 from testbed.errors import BadInput, Problem
 from testbed.intent.constants import LAMBDA, R_MAX, TIE_TOLERANCE, ZERO_REWARD_TOLERANCE
 from testbed.intent.mdp import MDP, evaluate_policy, reward_from_states, value_iteration
 
 FORMULATIONS = ("scalable", "dense")
-METHODS = ("highs-ipm", "highs-ds", "highs", "cvxpy")
+METHODS = ("clarabel", "highs-ipm", "highs-ds", "highs", "cvxpy")
+DEFAULT_METHOD = "clarabel"
+CLARABEL_TOLERANCE = 1e-10  # duality gap and feasibility (Clarabel's default 1e-8 leaves a 1e-9 lambda of 0)
 
 
 # --------------------------------------------------------------------------------------------
@@ -198,7 +203,7 @@ def _scalable_matrices(mdp: MDP, pairs: CompetingPairs, l1_penalty: float, r_max
 
 
 def solve_scalable(mdp: MDP, policy: np.ndarray, l1_penalty: float = LAMBDA, r_max: float = R_MAX,
-                   method: str = "highs-ipm", source: str = "IRL problem") -> LpSolution:
+                   method: str = DEFAULT_METHOD, source: str = "IRL problem") -> LpSolution:
     """Eq. 4 with V as a variable: (I - gamma P_a*) V = R, sparse, no inverse."""
     if method not in METHODS:
         raise BadInput(source, Problem("method", f"one of {', '.join(METHODS)}", method))
@@ -211,13 +216,40 @@ def solve_scalable(mdp: MDP, policy: np.ndarray, l1_penalty: float = LAMBDA, r_m
     if method == "cvxpy":
         return _scalable_cvxpy(mdp, pairs, l1_penalty, r_max, source, t0)
     c, a_ub, a_eq, lower, upper = _scalable_matrices(mdp, pairs, l1_penalty, r_max)
-    res = linprog(c, A_ub=a_ub, b_ub=np.zeros(a_ub.shape[0]), A_eq=a_eq, b_eq=np.zeros(n),
+    x, value = _solve_lp(c, a_ub, np.zeros(a_ub.shape[0]), a_eq, lower, upper, method, source, "scalable")
+    reward = x[n:2 * n] - x[2 * n:3 * n]
+    solver = "clarabel" if method == "clarabel" else f"scipy/{method}"
+    return LpSolution(reward, -value, "scalable", solver, time.perf_counter() - t0)
+
+
+def _solve_lp(c, a_ub, b_ub, a_eq, lower, upper, method: str, source: str, formulation: str):
+    """min c x s.t. a_ub x <= b_ub, a_eq x = 0, lower <= x <= upper: (x, min value).
+    "clarabel": Clarabel's own API (a zero cone for the equalities, the non-negative cone for
+    the rest, finite bounds as rows); otherwise scipy's linprog with that HiGHS method."""
+    if method == "clarabel":
+        import clarabel
+
+        n_eq, ident = a_eq.shape[0], sp.eye_array(len(c), format="csc")
+        has_up, has_lo = np.isfinite(upper), np.isfinite(lower)
+        g = sp.vstack([a_eq, a_ub, ident[has_up], -ident[has_lo]], format="csc")
+        h = np.concatenate([np.zeros(n_eq), b_ub, upper[has_up], -lower[has_lo]])
+        settings = clarabel.DefaultSettings()
+        settings.verbose = False
+        settings.tol_gap_abs = settings.tol_gap_rel = settings.tol_feas = CLARABEL_TOLERANCE
+        cones = [clarabel.ZeroConeT(n_eq), clarabel.NonnegativeConeT(g.shape[0] - n_eq)]
+        solution = clarabel.DefaultSolver(sp.csc_matrix((len(c), len(c))), np.asarray(c, float),
+                                          sp.csc_matrix(g), h, cones, settings).solve()
+        status = str(solution.status)
+        if status not in ("Solved", "AlmostSolved"):
+            raise _fail(source, formulation, f"Clarabel: {status}")
+        return np.asarray(solution.x, dtype=float), float(solution.obj_val)
+    from scipy.optimize import linprog
+
+    res = linprog(c, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=np.zeros(a_eq.shape[0]),
                   bounds=np.column_stack([lower, upper]), method=method)
     if res.status != 0 or res.x is None:
-        raise _fail(source, "scalable", res.message)
-    x = res.x
-    reward = x[n:2 * n] - x[2 * n:3 * n]
-    return LpSolution(reward, float(-res.fun), "scalable", f"scipy/{method}", time.perf_counter() - t0)
+        raise _fail(source, formulation, res.message)
+    return res.x, float(res.fun)
 
 
 def _scalable_cvxpy(mdp, pairs, l1_penalty, r_max, source, t0) -> LpSolution:
@@ -241,12 +273,13 @@ def _scalable_cvxpy(mdp, pairs, l1_penalty, r_max, source, t0) -> LpSolution:
                       "cvxpy/HIGHS", time.perf_counter() - t0)
 
 
-def critical_lambda(mdp: MDP, policy, method: str = "highs-ipm", source: str = "IRL problem") -> float:
+def critical_lambda(mdp: MDP, policy, method: str = DEFAULT_METHOD, source: str = "IRL problem") -> float:
     """The smallest lambda at which R = 0 is optimal: max sum_s t_s over ||R||_1 <= 1.
 
     Eq. 4's margin term is concave and positively homogeneous in R, so R = 0 is optimal iff
     lambda >= max_{||R||_1 = 1} sum_s min_a margin. 0 means no reward makes the demonstrated
-    action strictly better anywhere.
+    action strictly better anywhere. Only the optimal value matters here (it is unique), so
+    every method gives the same number; "cvxpy" is solved as "highs".
     """
     policy = mdp.check_policy(policy, source=source)
     pairs = competing_pairs(mdp, policy)
@@ -258,11 +291,9 @@ def critical_lambda(mdp: MDP, policy, method: str = "highs-ipm", source: str = "
     norm_row = sp.csr_array(np.concatenate([np.zeros(n), np.ones(2 * n), np.zeros(k)])[None, :])
     a_ub = sp.vstack([a_ub, norm_row], format="csc")
     b_ub = np.concatenate([np.zeros(a_ub.shape[0] - 1), [1.0]])
-    res = linprog(c, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=np.zeros(n),
-                  bounds=np.column_stack([lower, upper]), method=method if method != "cvxpy" else "highs")
-    if res.status != 0:
-        raise _fail(source, "critical lambda", res.message)
-    return max(0.0, float(-res.fun))
+    _, value = _solve_lp(c, a_ub, b_ub, a_eq, lower, upper, method if method != "cvxpy" else "highs",
+                         source, "critical lambda")
+    return max(0.0, -value)
 
 
 # --------------------------------------------------------------------------------------------
@@ -352,7 +383,7 @@ def _check_parameters(l1_penalty, r_max, formulation, source) -> None:
 
 
 def fit(mdp: MDP, policy, *, l1_penalty: float = LAMBDA, r_max: float = R_MAX,
-        formulation: str = "scalable", method: str = "highs-ipm", source: str | None = None) -> IrlResult:
+        formulation: str = "scalable", method: str = DEFAULT_METHOD, source: str | None = None) -> IrlResult:
     """Solve eq. 4 for the demonstrated `policy` (one action per state) and report on it."""
     source = source or mdp.source
     _check_parameters(l1_penalty, r_max, formulation, source)
@@ -365,7 +396,7 @@ def fit(mdp: MDP, policy, *, l1_penalty: float = LAMBDA, r_max: float = R_MAX,
 
 
 def analyse(mdp: MDP, policy: np.ndarray, lp: LpSolution, l1_penalty: float, r_max: float,
-            method: str = "highs-ipm", source: str = "IRL problem") -> IrlResult:
+            method: str = DEFAULT_METHOD, source: str = "IRL problem") -> IrlResult:
     """Everything `IrlResult` reports, recomputed from the LP's reward."""
     reward = np.clip(lp.reward, -r_max, r_max)
     degenerate = float(np.max(np.abs(reward), initial=0.0)) <= ZERO_REWARD_TOLERANCE * r_max
@@ -441,7 +472,7 @@ class LambdaSweep:
 
 
 def lambda_sweep(mdp: MDP, policy, lambdas: Sequence[float] | None = None, *, r_max: float = R_MAX,
-                 formulation: str = "scalable", method: str = "highs-ipm",
+                 formulation: str = "scalable", method: str = DEFAULT_METHOD,
                  source: str | None = None) -> LambdaSweep:
     """Eq. 4 over a range of lambda (default: 11 points from 0 to 1.2 x the critical lambda,
     and the paper's 0.65): how sparse R gets, how many states tie, where R collapses to 0."""

@@ -29,6 +29,8 @@ from testbed.intent.episodes import (
 )
 from testbed.intent.frequency import FrequencyResult, frequency_policy
 from testbed.intent.irl import IrlResult, fit
+
+TASK_MODEL_METHOD = "highs-ipm"
 from testbed.intent.mdp import MDP
 from testbed.intent.symbolic import SymbolicTask
 
@@ -89,8 +91,10 @@ def learn(task: SymbolicTask, episodes: Iterable[Sequence], method: str = "irl",
                            f"{len(episodes)} trial(s), not more than the threshold {threshold}: "
                            "the default policy is kept")
     if method == "irl":
+        # HiGHS's interior point with crossover: a vertex of the optimal face, the reward the
+        # task models were learned and compiled with (irl.py: other methods, same objective)
         result = fit(mdp, input_policy, l1_penalty=l1_penalty, r_max=r_max, formulation=formulation,
-                     source=source)
+                     method=TASK_MODEL_METHOD, source=source)
         return IntentModel(task, "irl", result.policy, mdp, counts, demo, input_policy, result, None, True,
                            result.message)
     freq = frequency_policy(mdp, counts, prefer=input_policy)

@@ -1,7 +1,8 @@
 """Benchmark of the LP IRL (the IRL paper, eq. 4): the dense formulation beside the scalable one.
 
     .venv/bin/python tools/bench/bench_irl.py [--sizes 16,100,400,1000] [--actions 5]
-        [--successors 4] [--dense-max 1000] [--methods highs-ipm,cvxpy] [--seed 0]
+        [--successors 4] [--dense-max 1000] [--methods clarabel,highs-ipm,cvxpy] [--seed 0]
+        [--cli-states 400] [--cli-successors 40]
 
 On seeded random sparse MDPs (`testbed.intent.random_mdp`: each (s, a) reaches `successors`
 states with Dirichlet(1) probabilities, every action available) with a planted demonstrated
@@ -16,6 +17,11 @@ result: the objective (recomputed from R), whether the demonstrated policy is op
 the returned R (value iteration, eq. 2), whether R = 0 (degenerate). The dense program is
 skipped above --dense-max states: its m x S dense matrix (about 4 S^2 numbers) and cvxpy's
 canonicalisation of it grow quadratically in memory and worse in time. Not a test.
+
+`cli`: the denser case as a user meets it, `testbed irl fit MDP.json` in a fresh process
+(process start, imports, reading the file, the LP, and the critical lambda where the fit is
+degenerate) on a --cli-states MDP with --cli-successors successors per pair, the default
+scalable LP against `--formulation dense`: wall seconds of each, and both objectives.
 Prints one JSON object.
 """
 
@@ -23,7 +29,9 @@ from __future__ import annotations
 
 import argparse
 import json
+import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -79,6 +87,32 @@ def bench_size(n: int, args) -> dict:
     return out
 
 
+def cli_fit(args) -> dict:
+    """`testbed irl fit` in fresh processes, scalable (default) against dense."""
+    n = args.cli_states
+    mdp = random_sparse_mdp(n, args.actions, successors=args.cli_successors, gamma=GAMMA, seed=args.seed + n)
+    policy, _ = planted_policy(mdp, seed=args.seed + n + 1)
+    out: dict = {"states": n, "actions": args.actions, "successors": args.cli_successors}
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "mdp.json"
+        path.write_text(json.dumps({"gamma": mdp.gamma, "policy": [int(a) for a in policy],
+                                    "transitions": [m.toarray().tolist() for m in mdp.transitions]}))
+        out["file_mb"] = round(path.stat().st_size / 1e6, 1)
+        testbed = [str(Path(sys.executable).with_name("testbed"))]
+        for name, extra in (("scalable", []), ("dense", ["--formulation", "dense"])):
+            t = time.perf_counter()
+            done = subprocess.run(testbed + ["irl", "fit", str(path), "--json", *extra], capture_output=True, text=True)
+            seconds = time.perf_counter() - t
+            if done.returncode != 0:
+                raise SystemExit(f"testbed irl fit ({name}) exited {done.returncode}: {done.stderr[-2000:]}")
+            res = json.loads(done.stdout)
+            out[name] = {"wall_seconds": round(seconds, 2), "lp_seconds": round(res["seconds"], 3),
+                         "solver": res["solver"], "objective": res["objective"],
+                         "degenerate": res["degenerate"], "critical_lambda": res["critical_lambda"]}
+    out["dense_over_scalable_wall"] = round(out["dense"]["wall_seconds"] / out["scalable"]["wall_seconds"], 2)
+    return out
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", default="16,100,400,1000")
@@ -86,7 +120,9 @@ def main() -> None:
     parser.add_argument("--successors", type=int, default=4)
     parser.add_argument("--dense-max", type=int, default=1000,
                         help="skip the dense formulation above this many states")
-    parser.add_argument("--methods", default="highs-ipm,cvxpy",
+    parser.add_argument("--cli-states", type=int, default=400)
+    parser.add_argument("--cli-successors", type=int, default=40)
+    parser.add_argument("--methods", default="clarabel,highs-ipm,cvxpy",
                         help="scalable solvers, from " + ", ".join(irl.METHODS))
     parser.add_argument("--repeats", type=int, default=1)
     parser.add_argument("--seed", type=int, default=0)
@@ -101,6 +137,7 @@ def main() -> None:
     result = {
         "lambda": LAMBDA, "r_max": R_MAX, "gamma": GAMMA, "successors": args.successors, "seed": args.seed,
         "sizes": sizes,
+        "cli": cli_fit(args) if args.cli_states else None,
         "total_seconds": round(time.perf_counter() - t0, 1),
         "machine": describe_machine(),
     }
