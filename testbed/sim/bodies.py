@@ -1,4 +1,10 @@
-"""Bodies addressed by name: a thin handle on one PyBullet body, its links and joints."""
+"""Bodies addressed by name: a thin handle on one PyBullet body, its links and joints.
+
+Commands are cheap to repeat: `drive` sends a motor command only when it differs from the
+last one sent to those joints (a motor keeps its set-point, so skipping an identical command
+changes nothing, bit for bit), and a new command wakes the body if it sleeps (bodies may
+sleep once still, `enable_sleeping`: a sleeping body costs the solver nothing).
+"""
 
 from __future__ import annotations
 
@@ -22,6 +28,8 @@ class Body:
     colour_overrides: dict[str, tuple] = field(default_factory=dict)  # link -> rgba set at run time
     _solid: list[int] | None = field(default=None, repr=False)
     _base_inertial: tuple | None = field(default=None, repr=False)
+    _sent: dict[tuple[str, ...], tuple] = field(default_factory=dict, repr=False)  # last motor command
+    _indices: dict[tuple[str, ...], list[int]] = field(default_factory=dict, repr=False)
 
     @classmethod
     def wrap(cls, name: str, uid: int, client: int) -> Body:
@@ -103,24 +111,79 @@ class Body:
 
     # ------------------------------------------------------------------ control
 
-    def drive(self, names: list[str], positions, velocities=None, forces=None,
-              position_gain: float = 0.3, velocity_gain: float = 1.0) -> None:
-        """PD joint motors (PyBullet POSITION_CONTROL) towards positions / velocities."""
-        indices = [self.joint_index(n) for n in names]
-        n = len(indices)
-        p.setJointMotorControlArray(
-            self.uid, indices, p.POSITION_CONTROL,
-            targetPositions=list(positions),
-            targetVelocities=list(velocities) if velocities is not None else [0.0] * n,
-            forces=list(forces) if forces is not None else [50.0] * n,
-            positionGains=[position_gain] * n, velocityGains=[velocity_gain] * n,
-            physicsClientId=self.client)
+    def drive(self, names, positions, velocities=None, forces=None,
+              position_gain: float = 0.3, velocity_gain: float = 1.0) -> bool:
+        """PD joint motors (PyBullet POSITION_CONTROL) towards positions / velocities.
 
-    def free_joints(self) -> None:
-        """Switch off the default velocity motors, so wheels roll and joints swing freely."""
-        for index in self.joints.values():
-            p.setJointMotorControl2(self.uid, index, p.VELOCITY_CONTROL, force=0.0,
+        Sent only when it differs from the last command to the same joints; a new command
+        wakes the body (a sleeping body would not follow it). True if it was new."""
+        names = tuple(names)
+        n = len(names)
+        command = (tuple(float(q) for q in positions),
+                   tuple(float(v) for v in velocities) if velocities is not None else (0.0,) * n,
+                   tuple(float(f) for f in forces) if forces is not None else (50.0,) * n,
+                   float(position_gain), float(velocity_gain))
+        if self._sent.get(names) == command:
+            return False
+        self._sent[names] = command
+        p.setJointMotorControlArray(
+            self.uid, self.indices(names), p.POSITION_CONTROL,
+            targetPositions=list(command[0]), targetVelocities=list(command[1]), forces=list(command[2]),
+            positionGains=[command[3]] * n, velocityGains=[command[4]] * n,
+            physicsClientId=self.client)
+        self.wake()
+        return True
+
+    def pose_joints(self, names, positions, velocities) -> bool:
+        """Set joints' positions and velocities outright (joints without motors, posed every
+        step: the hand's fingers, hand.py); a new pose wakes the body. True if it was new."""
+        names = tuple(names)
+        command = ([[float(q)] for q in positions], [[float(v)] for v in velocities])
+        p.resetJointStatesMultiDof(self.uid, self.indices(names), command[0], command[1],
+                                   physicsClientId=self.client)
+        if self._sent.get(names) == command:
+            return False
+        self._sent[names] = command
+        self.wake()
+        return True
+
+    def indices(self, names: tuple[str, ...]) -> list[int]:
+        """Joint indices of named joints (looked up once per set of names)."""
+        indices = self._indices.get(names)
+        if indices is None:
+            indices = self._indices[names] = [self.joint_index(n) for n in names]
+        return indices
+
+    def free_joints(self, names=None) -> None:
+        """Switch off the motors of `names` (default: every joint), so wheels roll and joints
+        swing freely (or are posed by `pose_joints`)."""
+        for name in (self.joints if names is None else names):
+            p.setJointMotorControl2(self.uid, self.joint_index(name), p.VELOCITY_CONTROL, force=0.0,
                                     physicsClientId=self.client)
+            self._sent = {k: v for k, v in self._sent.items() if name not in k}
+
+    def enable_sleeping(self, threshold: float | None) -> None:
+        """Let the body sleep once its motion (the sum of squared base and joint velocities)
+        has stayed under `threshold` for 2 s (Bullet's timeout); a new command wakes it, and
+        while something moving touches it, or a constraint joins it to something moving, it
+        moves with its island. `threshold` None: it sleeps only when told (`sleep`), and
+        never wakes by its own motion (a body with posed joints, whose motion the engine
+        cannot read: the hand)."""
+        if threshold is None:
+            state = p.ACTIVATION_STATE_ENABLE_SLEEPING | p.ACTIVATION_STATE_DISABLE_WAKEUP
+            p.changeDynamics(self.uid, -1, activationState=state, physicsClientId=self.client)
+        else:
+            p.changeDynamics(self.uid, -1, activationState=p.ACTIVATION_STATE_ENABLE_SLEEPING,
+                             sleepThreshold=threshold, physicsClientId=self.client)
+
+    def wake(self) -> None:
+        """Wake a sleeping body: its island is solved again from the next step on (the
+        engine reads sleep at the start of a step, so a body woken now stays still in the
+        step that follows: 1/240 s)."""
+        p.changeDynamics(self.uid, -1, activationState=p.ACTIVATION_STATE_WAKE_UP, physicsClientId=self.client)
+
+    def sleep(self) -> None:
+        p.changeDynamics(self.uid, -1, activationState=p.ACTIVATION_STATE_SLEEP, physicsClientId=self.client)
 
     def set_link_colour(self, link: str, rgba) -> None:
         """Recolour a link (the cup's content); viewers see it through `colour_overrides`."""
@@ -128,9 +191,10 @@ class Body:
         self.colour_overrides[link] = tuple(float(v) for v in rgba)
 
     def set_collision_with(self, other: Body, enable: bool) -> None:
-        """Enable or disable contacts between every link of this body and every link of `other`."""
-        for a in self.links.values():
-            for b in other.links.values():
+        """Enable or disable contacts between every link of this body and every link of `other`
+        (the links with collision shapes: no other link has contacts)."""
+        for a in self.solid_links():
+            for b in other.solid_links():
                 p.setCollisionFilterPair(self.uid, other.uid, a, b, int(enable), physicsClientId=self.client)
 
     def solid_links(self) -> list[int]:

@@ -6,6 +6,16 @@ joints, so the palm follows a set-point trajectory physically: it is slowed by w
 touches and it pushes what is in its way. A grasped prop is held by a fixed constraint made
 at the moment of grasping (the relative pose the fingers closed at) and is released by
 removing it; contacts between the hand and the prop it holds are off while it holds it.
+
+The fingers are posed, not motor-driven: after every step their joints are set to the
+gesture's set-points and rates (`Body.pose_joints`), their motors off. They never push a prop (the
+hand's contacts with the prop it grasps are off before the fingers close), so what a motor
+gave them was a lag of at most 0.03 rad behind the set-point (measured over `place blue`),
+and what it cost was most of the scene's physics: 20 motors on one serial chain that
+PyBullet's solver never converged on in its 40 iterations (README, Speed). Posed fingers
+carry the sag of each step in their joint velocities, so the engine never sees a resting
+hand as still: a hand whose set-points have not changed for REST_BEFORE_SLEEP is put to
+sleep, and a new set-point wakes it (as the engine itself does with the other bodies).
 """
 
 from __future__ import annotations
@@ -24,14 +34,15 @@ from testbed.sim.poses import IDENTITY, compose, invert
 from testbed.sim.trajectory import min_jerk, wrap_near
 
 DRIVE_JOINTS = ("x", "y", "z", "yaw", "pitch", "roll")
-#: PD motor limits: N for the three slides, N m for the three wrist joints and the fingers.
+#: PD motor limits: N for the three slides, N m for the three wrist joints.
 DRIVE_FORCES = (300.0, 300.0, 300.0, 40.0, 40.0, 40.0)
-FINGER_FORCE = 3.0
 #: PyBullet motor gains (position and velocity error weights of its PD motor).
 DRIVE_KP, DRIVE_KD = 0.25, 1.0
-FINGER_KP, FINGER_KD = 0.3, 1.0
 #: Palm yaw that points the fingers away from the human, along +y.
 YAW_FORWARD = np.pi / 2
+#: Physics steps of unchanged set-points after which a hand sleeps (2 s at 240 Hz, the
+#: engine's own timeout for the other bodies).
+REST_BEFORE_SLEEP = 480
 
 
 def palm_down(yaw: float = YAW_FORWARD, pitch: float = 0.0, roll: float = 0.0) -> np.ndarray:
@@ -51,6 +62,10 @@ class Hand:
     held: Body | None = None
     _constraint: int | None = None
     _grip: Pose | None = None  # the held prop's pose in the palm frame
+    _resting: int = 0  # steps since a set-point last changed
+
+    def __post_init__(self) -> None:
+        self.body.free_joints(HAND_JOINTS)  # posed every step (apply), not driven
 
     @property
     def name(self) -> str:
@@ -67,12 +82,22 @@ class Hand:
         for name, value in zip(DRIVE_JOINTS + HAND_JOINTS, np.concatenate([self.drive, self.fingers])):
             p.resetJointState(self.body.uid, self.body.joint_index(name), float(value), physicsClientId=self.client)
         self.apply()
+        self.pose_fingers()
 
     def apply(self) -> None:
-        """Send the current set-points to the joint motors (once per physics step)."""
-        self.body.drive(DRIVE_JOINTS, self.drive, self.drive_velocity, DRIVE_FORCES, DRIVE_KP, DRIVE_KD)
-        self.body.drive(HAND_JOINTS, self.fingers, self.finger_velocity, [FINGER_FORCE] * len(HAND_JOINTS),
-                        FINGER_KP, FINGER_KD)
+        """Before each physics step: the drive's set-points to its motors."""
+        if self.body.drive(DRIVE_JOINTS, self.drive, self.drive_velocity, DRIVE_FORCES, DRIVE_KP, DRIVE_KD):
+            self._resting = 0
+
+    def pose_fingers(self) -> None:
+        """After each physics step: the fingers at their set-points (so every frame and
+        snapshot shows them there); a hand whose set-points have rested for
+        REST_BEFORE_SLEEP steps goes to sleep."""
+        if self.body.pose_joints(HAND_JOINTS, self.fingers, self.finger_velocity):
+            self._resting = 0
+        self._resting += 1
+        if self._resting == REST_BEFORE_SLEEP:
+            self.body.sleep()
 
     def palm(self) -> Pose:
         return self.body.link_pose("palm")

@@ -144,6 +144,11 @@ class SimulatedHuman:
         for hand in self.hands.values():
             hand.apply()
 
+    def after_step(self) -> None:
+        """After each physics step: the fingers posed where the gestures put them."""
+        for hand in self.hands.values():
+            hand.pose_fingers()
+
     # ------------------------------------------------------------------ preconditions
 
     def _check(self, a: Action) -> None:

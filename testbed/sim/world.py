@@ -40,6 +40,16 @@ from testbed.tasks.urdf_extent import UrdfError, urdf_extent
 PHYSICS_HZ = 240
 DT = 1.0 / PHYSICS_HZ
 GRAVITY = -9.81
+#: The solver's iterations per step, at most: an island whose residual falls below PyBullet's
+#: threshold (1e-7) stops earlier.
+SOLVER_ITERATIONS = 40
+#: Sleeping (Bullet's deactivation): a body whose motion (the sum of its squared base and joint
+#: velocities) stays under its threshold for 2 s sleeps, and costs nothing, until something
+#: moving touches it, a constraint joins it to something moving, or it is given a new command.
+#: Props sleep under 1 mm/s, the arm and the bear (woken by their own commands) under 1 cm/s;
+#: a hand sleeps when its set-points have rested for 2 s (hand.py: its fingers are posed).
+PROP_SLEEP_THRESHOLD = 1e-6
+ACTOR_SLEEP_THRESHOLD = 1e-4
 INSIDE_AREA_COLOUR = (0.70, 0.76, 0.70, 1.0)
 FLOOR = "floor"  # the ground body's name
 
@@ -124,10 +134,18 @@ class World:
             task = load_task(task)
         client = p.connect(p.DIRECT)
         try:
-            p.setPhysicsEngineParameter(fixedTimeStep=DT, numSolverIterations=40, deterministicOverlappingPairs=1,
-                                        physicsClientId=client)
+            # deterministicOverlappingPairs stays off: Bullet's pair cache is ordered by its
+            # proxies' ids, so a seed gives the same motions bit for bit without it (the test
+            # of determinism runs two worlds), and sorting every pair each step was a fifth of
+            # a step with one hand moving (README, Speed)
+            p.setPhysicsEngineParameter(fixedTimeStep=DT, numSolverIterations=SOLVER_ITERATIONS,
+                                        deterministicOverlappingPairs=0, physicsClientId=client)
             p.setGravity(0, 0, GRAVITY, physicsClientId=client)
             bodies = _load_bodies(task, client)
+            props = {p_.name for p_ in task.props}
+            for name, body in bodies.items():
+                body.enable_sleeping(PROP_SLEEP_THRESHOLD if name in props else None
+                                     if name.startswith("hand_") else ACTOR_SLEEP_THRESHOLD)
             cam = OverheadCamera(client, task.camera, task.table.height, {n: b.uid for n, b in bodies.items()})
             world = cls(task, seed, client, bodies, cam)
             world._settle()
@@ -185,6 +203,7 @@ class World:
             if self.bear is not None:
                 self.bear.tick(now)
             p.stepSimulation(physicsClientId=self.client)
+            self.human.after_step()
             self.clock.tick()
             held = {h for h in self.human.holding().values() if h}
             self.containers.step(DT, held)
