@@ -42,6 +42,28 @@ def test_the_wider_end_is_the_hand_whichever_way_the_axis_points():
     assert pose.tip[1] > 150
 
 
+def _hand_without_forearm(size: int = 240) -> np.ndarray:
+    """A raised hand's close-up: no forearm in the window, the spread thumb as wide at the
+    palm's end as the fingers are at theirs (fingers up)."""
+    img = np.zeros((size, size), np.uint8)
+    cx = size // 2
+    cv2.rectangle(img, (cx - 14, 60), (cx + 14, 160), 1, -1)  # palm and fingers
+    cv2.rectangle(img, (cx - 20, 40), (cx + 20, 70), 1, -1)  # spread fingertips
+    cv2.rectangle(img, (cx + 14, 130), (cx + 34, 160), 1, -1)  # the thumb, out at the palm's end
+    return img.astype(bool)
+
+
+def test_the_overhead_frames_direction_orients_a_close_up_without_forearm():
+    blob = _hand_without_forearm()
+    assert hand_pose(blob).axis[1] > 0.9  # alone, the width rule reads it upside down
+    assert hand_pose(blob, towards=(0.1, -0.99)).axis[1] < -0.9  # the overview says fingers up
+    assert hand_pose(blob, towards=(0.1, 0.99)).axis[1] > 0.9
+    # a direction across the axis says nothing: the width rule decides
+    assert hand_pose(blob, towards=(1.0, 0.0)).axis[1] > 0.9
+    _, pose = calibrate(blob, MPP, towards=(0.0, -1.0))
+    assert pose.tip[1] < 60  # cut from the fingertips' end (the blob spans rows 40 to 160)
+
+
 def test_fig5_before_after_pair():
     pair = before_after(np.zeros((240, 240, 3), np.uint8), _hand_blob(60), MPP)
     assert pair.ndim == 3 and pair.shape[1] > 240 + SIZE

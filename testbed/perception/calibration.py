@@ -40,8 +40,14 @@ class HandPose:
         return float(np.degrees(np.arctan2(self.axis[0], -self.axis[1])))
 
 
-def hand_pose(mask: np.ndarray) -> HandPose:
-    """Centre of gravity and principal axis of a binary blob (eq. of image moments)."""
+def hand_pose(mask: np.ndarray, towards: tuple[float, float] | None = None) -> HandPose:
+    """Centre of gravity and principal axis of a binary blob (eq. of image moments).
+
+    The axis points from the forearm to the fingers: to the wider end of the blob, or, when
+    `towards` is given (that direction as another view of the same hand saw it: the
+    overhead frame, which shows the forearm, for its close-up), the end it points to. A
+    close-up of a raised hand may show little forearm, and a spread thumb makes the palm's
+    end as wide as the fingers' (the width rule then read an open hand upside down)."""
     if mask.ndim != 2 or not mask.any():
         raise BadInput("hand mask", Problem("", "a 2-D mask with a hand in it", f"shape {mask.shape}, "
                                             f"{int(mask.sum())} pixels"))
@@ -60,7 +66,11 @@ def hand_pose(mask: np.ndarray) -> HandPose:
     width_hi = np.ptp(across[near_hi]) if near_hi.any() else 0.0
     width_lo = np.ptp(across[near_lo]) if near_lo.any() else 0.0
     # tie-break towards the image top: the human sits at the bottom, the forearm comes from there
-    if width_hi + 1e-9 < width_lo or (abs(width_hi - width_lo) <= 1e-9 and axis[1] > 0):
+    if towards is not None and abs(axis @ np.asarray(towards, float)) >= 0.5:
+        flip = axis @ np.asarray(towards, float) < 0
+    else:
+        flip = width_hi + 1e-9 < width_lo or (abs(width_hi - width_lo) <= 1e-9 and axis[1] > 0)
+    if flip:
         axis, along, lo, hi = -axis, -along, -hi, -lo
     # the fingertip end: on the axis, at the 99th percentile of the blob's extent along it
     # (a single extreme pixel jumps between finger corners as the hand turns)
@@ -70,10 +80,12 @@ def hand_pose(mask: np.ndarray) -> HandPose:
                     (float(tip[0]), float(tip[1])), int(mask.sum()), float(span))
 
 
-def calibrate(mask: np.ndarray, metres_per_pixel: float, size: int = SIZE) -> tuple[np.ndarray, HandPose]:
+def calibrate(mask: np.ndarray, metres_per_pixel: float, size: int = SIZE,
+              towards: tuple[float, float] | None = None) -> tuple[np.ndarray, HandPose]:
     """The blob translated and rotated to the neutral pose (fingers up), the hand cut out and
-    scaled to `size` x `size` (float32 in 0..1); and the pose it was found in."""
-    pose = hand_pose(mask)
+    scaled to `size` x `size` (float32 in 0..1); and the pose it was found in (`towards`:
+    see `hand_pose`)."""
+    pose = hand_pose(mask, towards)
     length = HAND_LENGTH / metres_per_pixel
     tip = np.array(pose.tip)
     axis = np.array(pose.axis)

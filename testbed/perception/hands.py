@@ -32,12 +32,14 @@ class HandFix:
     mask: np.ndarray
 
 
-def working_hand(skin: SkinMask, metres_per_pixel: float, near: tuple[float, float] | None = None) -> HandFix | None:
+def working_hand(skin: SkinMask, metres_per_pixel: float, near: tuple[float, float] | None = None,
+                 towards: tuple[float, float] | None = None) -> HandFix | None:
     """The working hand's component, or None when no hand-sized skin is in view: the one
-    reaching furthest in, or, in a close-up, the one nearest `near` (the window's centre)."""
+    reaching furthest in, or, in a close-up, the one nearest `near` (the window's centre);
+    `towards`: the hand's direction as the overhead frame saw it (`hand_pose`)."""
     best, best_score = None, np.inf
     for component in skin.components:
-        pose = hand_pose(component)
+        pose = hand_pose(component, towards)
         if near is None and pose.span * metres_per_pixel < MIN_SPAN_M:
             continue
         score = pose.tip[1] if near is None else np.hypot(pose.centre[0] - near[0], pose.centre[1] - near[1])

@@ -50,7 +50,7 @@ class Perception:
         """Step two: the gesture from the close-up, the objects from the overhead frame."""
         reading: GestureReading | None = None
         if location is not None and close_up is not None:
-            reading = self.reader.read_close_up(close_up.rgb, None, location.gains)
+            reading = self.reader.read_close_up(close_up.rgb, None, location.gains, location.fix.pose.axis)
         closed = None
         if reading is not None and reading.confidence >= CONFIDENT:
             closed = reading.gesture != "Empty"

@@ -78,15 +78,18 @@ class GestureReader:
         return HandLocation(fix, gains, centre, size)
 
     def read_close_up(self, close_up: np.ndarray, metres_per_pixel: float | None = None,
-                      gains: np.ndarray | None = None) -> GestureReading | None:
-        """The gesture of the hand nearest the middle of a close-up (None if no hand)."""
+                      gains: np.ndarray | None = None, towards: tuple[float, float] | None = None
+                      ) -> GestureReading | None:
+        """The gesture of the hand nearest the middle of a close-up (None if no hand);
+        `towards`: the hand's axis in the overhead frame (`HandLocation.fix.pose.axis`), which
+        orients it when the close-up alone cannot (calibration.hand_pose)."""
         rgb = check_rgb(close_up, "close-up")
         mpp = metres_per_pixel or self.window_mpp
         middle = (rgb.shape[1] / 2, rgb.shape[0] / 2)
-        near = working_hand(self.skin.segment(rgb, mpp, gains), mpp, middle)
+        near = working_hand(self.skin.segment(rgb, mpp, gains), mpp, middle, towards)
         if near is None:
             return None
-        crop, _ = calibrate(near.mask, mpp)
+        crop, _ = calibrate(near.mask, mpp, towards=near.pose.axis)
         index, confidence = predict(self.modified, crop)
         baseline, _ = predict(self.traditional, crop)
         return GestureReading(GESTURES[int(index[0])], float(confidence[0]), GESTURES[int(baseline[0])], crop)

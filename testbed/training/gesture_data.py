@@ -145,10 +145,11 @@ class GestureFrames:
                                   (self.sensor, self.sensor), self.sensor_focal, world.camera.spec.distance)
         close = world.camera.render_window(world.time, centre, size, (self.sensor, self.sensor))
         middle = (close.rgb.shape[1] / 2, close.rgb.shape[0] / 2)
-        near = working_hand(self.skin.segment(_noisy(close.rgb, rng), self.window_mpp, gains), self.window_mpp, middle)
+        near = working_hand(self.skin.segment(_noisy(close.rgb, rng), self.window_mpp, gains), self.window_mpp, middle,
+                            fix.pose.axis)
         if near is None:
             return None
-        crop, _ = calibrate(near.mask, self.window_mpp)
+        crop, _ = calibrate(near.mask, self.window_mpp, towards=near.pose.axis)
         return crop
 
     def samples(self, n: int, seed: int, progress=None) -> list[Sample]:
