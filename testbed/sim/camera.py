@@ -4,10 +4,21 @@ Rendered with PyBullet's TinyRenderer (software, no display or GPU needed). The 
 its own rate (`CameraSpec.rate_hz`), independent of the 240 Hz physics: `due(t)` says when
 the next frame is owed. The light can be changed between frames (brighter, dimmer, tinted)
 for perception tests under lighting change.
+
+Rendering only what changes: TinyRenderer's cost is its triangles and the pixels each one
+covers, and the floor and the table, never moving, covered every pixel of every frame
+(two fifths of an overhead frame's time, README, Speed). The static bodies live, for the
+camera, in a second PyBullet client of their own (`StaticScene`: the same models at the same
+poses, so the same ids); the world's copies are invisible to TinyRenderer (physics is
+unchanged). Each frame renders the moving bodies in the world and takes, pixel by pixel,
+whichever of the two is nearer, as the depth test of one render would; the static image is
+kept while the view and light stay. A close-up window renders only the moving bodies whose
+bounds reach into its view. No shadows (a body's shadow on the table would need both).
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -21,7 +32,7 @@ from testbed.tasks.spec import CameraSpec
 class Light:
     """The scene's light as the camera sees it.
 
-    `direction`, `ambient`, `diffuse`, `specular` and `shadow` are TinyRenderer's shading
+    `direction`, `ambient`, `diffuse` and `specular` are TinyRenderer's shading
     terms (brighter, dimmer, from another side). `tint` is the illuminant's colour: it
     multiplies every channel of the image, direct and ambient light alike, as a coloured
     lamp does (TinyRenderer's own light colour tints only the diffuse term, which no lamp does).
@@ -31,17 +42,24 @@ class Light:
     ambient: float = 0.55
     diffuse: float = 0.5
     specular: float = 0.05
-    shadow: bool = False
     tint: tuple[float, float, float] = (1.0, 1.0, 1.0)
 
 
 class OverheadCamera:
-    def __init__(self, client: int, spec: CameraSpec, table_height: float, body_ids: dict[str, int]):
+    def __init__(self, client: int, spec: CameraSpec, table_height: float, body_ids: dict[str, int],
+                 static_client: int | None = None, aabbs: Callable[[], dict[int, tuple]] | None = None):
+        """`static_client`: the PyBullet client holding the static bodies for the camera
+        (None: everything is rendered from `client`); `aabbs()`: the moving bodies' world
+        bounds by id (for culling a close-up)."""
         self.client = client
         self.spec = spec
         self.table_height = table_height
         self.body_ids = dict(body_ids)
         self.light = Light()
+        self.static_client = static_client
+        self.aabbs = aabbs
+        self._layer_key = None
+        self._layer = None
         self._next_due = 0.0
         self._set_matrices(spec)
 
@@ -96,23 +114,66 @@ class OverheadCamera:
                                                physicsClientId=self.client)
         intrinsics = CameraIntrinsics(w, h, self.spec.fov, near, far, tuple(self.view), tuple(projection),
                                       window=(u0, v0, sw, sh))
-        return self._render(now, w, h, projection, intrinsics)
+        return self._render(now, w, h, projection, intrinsics, window=True)
 
-    def _render(self, now: float, width: int, height: int, projection, intrinsics) -> CameraFrame:
+    def _render(self, now: float, width: int, height: int, projection, intrinsics, window: bool = False) -> CameraFrame:
         spec, light = self.spec, self.light
-        width, height, rgba, zbuf, seg = p.getCameraImage(
-            width, height, self.view, projection,
-            lightDirection=list(light.direction), lightColor=[1.0, 1.0, 1.0],
-            lightAmbientCoeff=light.ambient, lightDiffuseCoeff=light.diffuse,
-            lightSpecularCoeff=light.specular, shadow=int(light.shadow),
-            renderer=p.ER_TINY_RENDERER, physicsClientId=self.client)
-        rgb = np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4)[:, :, :3].copy()
+        culled = self._outside(projection) if window else ()
+        rgba, zbuf, seg = self._draw(self.client, width, height, projection, culled)
+        if self.static_client is not None:
+            key = (width, height, tuple(projection), tuple(self.view), light)
+            if key == self._layer_key:
+                layer = self._layer
+            else:
+                layer = self._draw(self.static_client, width, height, projection)
+                if not window:  # a close-up's window moves with the hand: not worth keeping
+                    self._layer, self._layer_key = layer, key
+            s_rgba, s_zbuf, s_seg = layer
+            behind = (seg < 0) | (s_zbuf < zbuf)
+            rgba = np.where(behind[:, :, None], s_rgba, rgba)
+            zbuf, seg = np.where(behind, s_zbuf, zbuf), np.where(behind, s_seg, seg)
+        rgb = rgba[:, :, :3].copy()
         if light.tint != (1.0, 1.0, 1.0):
             rgb = np.clip(rgb * np.asarray(light.tint, np.float32), 0, 255).astype(np.uint8)
-        z = np.asarray(zbuf, dtype=np.float32).reshape(height, width)
-        depth = (spec.far * spec.near / (spec.far - (spec.far - spec.near) * z)).astype(np.float32)
-        segmentation = np.asarray(seg, dtype=np.int32).reshape(height, width)
-        return CameraFrame(now, rgb, depth, segmentation, intrinsics, self.body_ids)
+        depth = (spec.far * spec.near / (spec.far - (spec.far - spec.near) * zbuf)).astype(np.float32)
+        return CameraFrame(now, rgb, depth, seg, intrinsics, self.body_ids)
+
+    def _draw(self, client: int, width: int, height: int, projection, hidden: tuple[int, ...] = ()):
+        """One TinyRenderer image of `client` with `hidden` bodies left out (made transparent
+        for it: a body whose links each have one colour): (rgba, z-buffer, segmentation)."""
+        light = self.light
+        restore = _hide(hidden, client)
+        try:
+            width, height, rgba, zbuf, seg = p.getCameraImage(
+                width, height, self.view, projection,
+                lightDirection=list(light.direction), lightColor=[1.0, 1.0, 1.0],
+                lightAmbientCoeff=light.ambient, lightDiffuseCoeff=light.diffuse,
+                lightSpecularCoeff=light.specular, shadow=0,
+                renderer=p.ER_TINY_RENDERER, physicsClientId=client)
+        finally:
+            _show(restore, client)
+        return (np.asarray(rgba, dtype=np.uint8).reshape(height, width, 4),
+                np.asarray(zbuf, dtype=np.float32).reshape(height, width),
+                np.asarray(seg, dtype=np.int32).reshape(height, width))
+
+    def _outside(self, projection) -> tuple[int, ...]:
+        """Moving bodies whose bounds lie wholly outside the view of `projection`, and whose
+        links each have a single colour (PyBullet recolours a link's shapes all at once, so
+        only those can be left out and put back)."""
+        if self.aabbs is None:
+            return ()
+        clip = np.asarray(projection, float).reshape(4, 4).T @ np.asarray(self.view, float).reshape(4, 4).T
+        out = []
+        for uid, (lo, hi) in self.aabbs().items():
+            corners = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+            c = corners @ clip.T
+            if np.any(c[:, 3] <= 0):
+                continue  # reaches behind the camera: keep it
+            ndc = c[:, :2] / c[:, 3:4]
+            if ((ndc[:, 0] < -1).all() or (ndc[:, 0] > 1).all() or (ndc[:, 1] < -1).all()
+                    or (ndc[:, 1] > 1).all()) and _one_colour_per_link(uid, self.client):
+                out.append(uid)
+        return tuple(out)
 
     def parameters(self) -> dict:
         """The camera's parameters as plain data (for --json and for perception)."""
@@ -121,3 +182,28 @@ class OverheadCamera:
                 "distance": s.distance, "near": s.near, "far": s.far, "rate_hz": s.rate_hz,
                 "focal_px": self.intrinsics.focal_px,
                 "metres_per_pixel_at_table": s.distance / self.intrinsics.focal_px}
+
+
+def _one_colour_per_link(uid: int, client: int) -> bool:
+    colours: dict[int, tuple] = {}
+    for shape in p.getVisualShapeData(uid, physicsClientId=client):
+        if colours.setdefault(shape[1], shape[7]) != shape[7]:
+            return False
+    return True
+
+
+def _hide(uids: tuple[int, ...], client: int) -> list[tuple[int, int, tuple]]:
+    """Make bodies transparent, link by link (TinyRenderer leaves such shapes out); what to
+    put back."""
+    restore = []
+    for uid in uids:
+        links = {shape[1]: shape[7] for shape in p.getVisualShapeData(uid, physicsClientId=client)}
+        for link, rgba in links.items():
+            restore.append((uid, link, rgba))
+            p.changeVisualShape(uid, link, rgbaColor=[1, 1, 1, 0], physicsClientId=client)
+    return restore
+
+
+def _show(restore: list[tuple[int, int, tuple]], client: int) -> None:
+    for uid, link, rgba in restore:
+        p.changeVisualShape(uid, link, rgbaColor=list(rgba), physicsClientId=client)

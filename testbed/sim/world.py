@@ -52,6 +52,12 @@ PROP_SLEEP_THRESHOLD = 1e-6
 ACTOR_SLEEP_THRESHOLD = 1e-4
 INSIDE_AREA_COLOUR = (0.70, 0.76, 0.70, 1.0)
 FLOOR = "floor"  # the ground body's name
+#: Bodies that never move or change colour: the camera draws them from a scene of their own
+#: (camera.py), once per view and light.
+STATIC = (FLOOR, "table", "inside_area")
+#: How far any visual shape reaches beyond its link's frame (m): the forearm 0.13 behind its
+#: frame, a Panda link's shell 0.12; a close-up leaves out the bodies this far outside its view.
+VISUAL_REACH = 0.2
 
 
 @dataclass(frozen=True)
@@ -101,9 +107,10 @@ class World:
     """Build with `World.build(task_or_name, seed)`; close with `close()` (or use `with`)."""
 
     def __init__(self, task: Task, seed: int, client: int, bodies: dict[str, Body],
-                 camera: OverheadCamera):
+                 camera: OverheadCamera, static_bodies: dict[str, Body] | None = None):
         self.task, self.seed, self.client = task, seed, client
         self.bodies = bodies
+        self.static_bodies = static_bodies or {}  # the camera's copies of the STATIC bodies
         self.props = {p_.name: bodies[p_.name] for p_ in task.props}
         self.camera = camera
         self.events: list[Event] = []
@@ -133,6 +140,7 @@ class World:
         if not isinstance(task, Task):
             task = load_task(task)
         client = p.connect(p.DIRECT)
+        scenery = None
         try:
             # deterministicOverlappingPairs stays off: Bullet's pair cache is ordered by its
             # proxies' ids, so a seed gives the same motions bit for bit without it (the test
@@ -146,11 +154,20 @@ class World:
             for name, body in bodies.items():
                 body.enable_sleeping(PROP_SLEEP_THRESHOLD if name in props else None
                                      if name.startswith("hand_") else ACTOR_SLEEP_THRESHOLD)
-            cam = OverheadCamera(client, task.camera, task.table.height, {n: b.uid for n, b in bodies.items()})
-            world = cls(task, seed, client, bodies, cam)
+            scenery = p.connect(p.DIRECT)
+            static = _load_static(task, scenery)
+            for name, body in static.items():
+                assert body.uid == bodies[name].uid, "the camera's static scene numbers its bodies as the world does"
+                for link in {shape[1] for shape in p.getVisualShapeData(body.uid, physicsClientId=client)}:
+                    p.changeVisualShape(body.uid, link, rgbaColor=[1, 1, 1, 0], physicsClientId=client)
+            cam = OverheadCamera(client, task.camera, task.table.height, {n: b.uid for n, b in bodies.items()},
+                                 scenery, lambda: _visual_bounds(bodies, client))
+            world = cls(task, seed, client, bodies, cam, static)
             world._settle()
         except BaseException:
             p.disconnect(client)
+            if scenery is not None:
+                p.disconnect(scenery)
             raise
         return world
 
@@ -165,6 +182,9 @@ class World:
         self.clock.clear()
         if self.client is not None and p.isConnected(self.client):
             p.disconnect(self.client)
+        scenery = self.camera.static_client
+        if scenery is not None and p.isConnected(scenery):
+            p.disconnect(scenery)
         self.client = None
 
     def __enter__(self) -> World:
@@ -313,7 +333,7 @@ class World:
 
     def describe(self) -> SceneDescription:
         """The scene for a viewer (the contract's description; the floor is its ground)."""
-        return describe(self.task.name, self.bodies, ground=FLOOR)
+        return describe(self.task.name, {**self.bodies, **self.static_bodies}, ground=FLOOR)
 
     def support_height(self, xy, exclude: str | None = None) -> float:
         """Height of the surface at (x, y): the table, or the top of a prop standing there."""
@@ -349,15 +369,20 @@ def _load(client: int, field: str, model: str, task: Task, **kwargs) -> int:
         raise BadInput(task.path, Problem(field, f"a URDF PyBullet can load ({model})", str(err))) from None
 
 
-def _load_bodies(task: Task, client: int) -> dict[str, Body]:
-    """Every body of the scene, by name. Raises BadInput (the caller disconnects)."""
-    bodies: dict[str, Body] = {}
+def _load_static(task: Task, client: int) -> dict[str, Body]:
+    """The STATIC bodies, loaded first (in the world and in the camera's own scene alike)."""
     flags = p.URDF_USE_INERTIA_FROM_FILE
-    uid = _load(client, FLOOR, "floor.urdf", task, useFixedBase=True, flags=flags)
-    bodies[FLOOR] = Body.wrap(FLOOR, uid, client)
+    bodies = {FLOOR: Body.wrap(FLOOR, _load(client, FLOOR, "floor.urdf", task, useFixedBase=True, flags=flags), client)}
     uid = _load(client, "table.model", task.table.model, task, useFixedBase=True, flags=flags)
     bodies["table"] = Body.wrap("table", uid, client)
     bodies["inside_area"] = _area_marker(task, client)
+    return bodies
+
+
+def _load_bodies(task: Task, client: int) -> dict[str, Body]:
+    """Every body of the scene, by name. Raises BadInput (the caller disconnects)."""
+    bodies = _load_static(task, client)
+    flags = p.URDF_USE_INERTIA_FROM_FILE
     for k, prop in enumerate(task.props):
         try:
             ext = urdf_extent(str(resolve_model(prop.model)))
@@ -396,6 +421,21 @@ def _area_marker(task: Task, client: int) -> Body:
     uid = p.createMultiBody(0, -1, visual, basePosition=[*inside.centre, task.table.height + 0.0006],
                             physicsClientId=client)
     return Body.wrap("inside_area", uid, client)
+
+
+def _visual_bounds(bodies: dict[str, Body], client: int) -> dict[int, tuple[np.ndarray, np.ndarray]]:
+    """Each moving body's bounds for the camera: its link frames, VISUAL_REACH around."""
+    out = {}
+    for name, body in bodies.items():
+        if name in STATIC:
+            continue
+        points = [p.getBasePositionAndOrientation(body.uid, physicsClientId=client)[0]]
+        indices = [i for i in body.links.values() if i >= 0]
+        if indices:
+            points += [s[4] for s in p.getLinkStates(body.uid, indices, physicsClientId=client)]
+        points = np.asarray(points)
+        out[body.uid] = (points.min(axis=0) - VISUAL_REACH, points.max(axis=0) + VISUAL_REACH)
+    return out
 
 
 def _container_physics(task: Task, props: dict[str, Body]) -> ContainerPhysics:
