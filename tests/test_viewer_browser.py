@@ -10,6 +10,7 @@ import re
 import shutil
 import subprocess
 import sys
+import threading
 import time
 
 import cv2
@@ -25,18 +26,25 @@ FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-ne
 
 @contextlib.contextmanager
 def serving(*args):
-    """`testbed ARGS --port 0` in a subprocess; yields the URL it prints."""
+    """`testbed ARGS --port 0` in a subprocess; yields the URL it prints. The rest of its
+    stderr is read on as it comes (a full pipe would stall the server) and, should the server
+    die, is in the failure's message."""
     proc = subprocess.Popen([sys.executable, "-m", "testbed.cli", *args, "--port", "0"], stderr=subprocess.PIPE,
                             text=True)
+    lines: list[str] = []
     try:
         url = None
         for line in proc.stderr:
+            lines.append(line)
             match = re.search(r"serving \S+ at (http://\S+)", line)
             if match:
                 url = match.group(1)
                 break
-        assert url, f"testbed {args[0]} did not print its URL"
+        assert url, f"testbed {args[0]} did not print its URL: {''.join(lines)[-3000:]}"
+        reader = threading.Thread(target=lambda: lines.extend(proc.stderr), daemon=True)
+        reader.start()
         yield url
+        assert proc.poll() is None, f"testbed {args[0]} died (exit {proc.returncode}): {''.join(lines)[-3000:]}"
     finally:
         proc.terminate()
         proc.wait(timeout=30)
@@ -184,11 +192,19 @@ def test_the_browser_shows_the_scene_where_the_scene_puts_it(served_view, tmp_pa
 def test_fig10_suggestions_appear_live_in_the_browser():
     """`testbed run` with the Fig. 10 script: the suggestion panel shows, from the camera
     frames, place blue, place green, remove red in the warning yellow, place green, place red,
-    stop, in that order."""
+    stop, in that order. The script starts with the server, not with the browser, and is
+    replayed when it ends; a browser that opens after the first suggestion has gone (the scene
+    runs about real time) watches the next replay, so the whole of one pass is looked for."""
     from playwright.sync_api import sync_playwright
 
     scenario = "tasks/cube_stacking/scenarios/fig10.yaml"
+    expected = [("place the blue cube", False), ("place the green cube", False), ("remove the red cube", True),
+                ("place the green cube", False), ("place the red cube", False), ("stop: the stack is done", False)]
     seen: list[tuple[str, bool]] = []
+
+    def one_whole_pass() -> bool:
+        return any(seen[k:k + len(expected)] == expected for k in range(len(seen)))
+
     with serving("run", "--scenario", scenario) as url, sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=CHROMIUM, args=FLAGS, headless=True)
         try:
@@ -196,7 +212,7 @@ def test_fig10_suggestions_appear_live_in_the_browser():
             page.goto(url)
             page.wait_for_selector("#suggestion", timeout=60_000)
             deadline = time.time() + 400
-            while time.time() < deadline:
+            while time.time() < deadline and not one_whole_pass():
                 shown = page.evaluate("""() => {
                     const span = document.querySelector('#suggestion span');
                     return span ? [span.innerText, span.getAttribute('style') || ''] : null; }""")
@@ -204,11 +220,7 @@ def test_fig10_suggestions_appear_live_in_the_browser():
                     item = (shown[0].strip(), "d69e2e" in shown[1].lower())
                     if not seen or seen[-1] != item:
                         seen.append(item)
-                    if item[0].startswith("stop"):
-                        break
                 time.sleep(0.2)
         finally:
             browser.close()
-    assert seen == [("place the blue cube", False), ("place the green cube", False), ("remove the red cube", True),
-                    ("place the green cube", False), ("place the red cube", False),
-                    ("stop: the stack is done", False)], seen
+    assert one_whole_pass(), seen

@@ -169,3 +169,27 @@ def test_serves_this_machine_only_unless_told():
                             capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     assert "any machine that can reach this one" in result.stderr
+
+
+def test_a_finished_script_replays_in_a_fresh_world_and_the_loop_goes_on():
+    """`testbed run` plays its scenario again REPLAY_PAUSE after it ends: a new world, the
+    script from its first step, and the loop stepping on (it once stepped the closed world
+    within the same tick, and the main job died at its first replay)."""
+    from testbed.tasks.scenario import load_scenario
+
+    scenario = load_scenario("tests/sweep_scenarios/place_blue.yaml")
+    app = App(scenario.task.path, seed=scenario.seed, scenario=scenario, replay=True)
+    try:
+        first = app.world
+        while app.world is first:
+            assert first.time < 60.0, "the script never finished and replayed"
+            app.tick(0.25)  # a slow tick: many physics steps, the reload falls inside one
+        assert first.client is None  # the old world was closed
+        started = app.world.step_count
+        for _ in range(20):
+            app.tick(0.25)
+        assert app.world.step_count > started + 20 * 0.25 * 240 * 0.9
+        assert [e.message for e in app.world.events if e.kind == "started"][:1] == ["place blue"]
+        assert app.world.time < 20 * 0.25 + 1.0  # the new world's own clock, from 0
+    finally:
+        app.close()

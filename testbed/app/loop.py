@@ -175,6 +175,9 @@ class App:
         self._remainder = exact - steps
         for _ in range(steps):
             self._feed_script()
+            if self.world is not world:  # the finished script was replayed: a new world, from the next tick
+                self._remainder = 0.0
+                return
             frame = step_world(world, self.agents)
             if frame is not None:
                 self.frame = frame
