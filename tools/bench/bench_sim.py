@@ -3,7 +3,8 @@
 Prints one JSON object. Side by side in one run, so the shared machine's noise cancels in
 the ratios: the full tabletop scene (idle, and with the human working) against an empty
 PyBullet world, and camera frames of the tabletop at 128, 160 and 256 pixels square against a
-bare `getCameraImage` of an empty scene at the same sizes.
+bare `getCameraImage` of an empty scene at the same sizes; and the scene with the human
+working with one of its physics speed-ups undone at a time (`physics_ablations`).
 
     python tools/bench/bench_sim.py [--seconds 2.0] [--frames 30]
 """
@@ -52,6 +53,34 @@ def physics(seconds: float) -> dict:
             "empty_over_tabletop_working": round(empty_rate / busy, 1)}
 
 
+def ablations(seconds: float) -> dict:
+    """Steps a second with the human working, the scene as built against the scene with one
+    of its speed-ups undone (README, Speed): the pair cache sorted every step
+    (deterministicOverlappingPairs), or no body allowed to sleep (the hands still sleep when
+    they rest: hand.py puts them to sleep itself)."""
+    steps = int(seconds * PHYSICS_HZ)
+
+    def sorted_pairs(world):
+        p.setPhysicsEngineParameter(deterministicOverlappingPairs=1, physicsClientId=world.client)
+
+    def no_sleeping(world):
+        for body in world.bodies.values():
+            p.changeDynamics(body.uid, -1, activationState=p.ACTIVATION_STATE_DISABLE_SLEEPING,
+                             physicsClientId=world.client)
+
+    out = {}
+    for name, undo in (("as_built", None), ("pair_cache_sorted_each_step", sorted_pairs), ("no_sleeping", no_sleeping)):
+        with World.build("tabletop", seed=0) as world:
+            if undo is not None:
+                undo(world)
+            world.human.start("place blue")
+            t = time.perf_counter()
+            world.step(steps)
+            out[name] = round(_rate(steps, time.perf_counter() - t))
+    return {"human_working_steps_per_s": out,
+            "as_built_over": {k: round(out["as_built"] / v, 2) for k, v in out.items() if k != "as_built"}}
+
+
 def camera(frames: int) -> dict:
     out = {}
     task = load_task("tabletop")
@@ -82,7 +111,8 @@ def main() -> None:
     parser.add_argument("--frames", type=int, default=30, help="frames per camera measurement")
     args = parser.parse_args()
     result = {"benchmark": "sim", "machine": describe_machine(),
-              "physics": physics(args.seconds), "camera": camera(args.frames)}
+              "physics": physics(args.seconds), "physics_ablations": ablations(args.seconds),
+              "camera": camera(args.frames)}
     print(json.dumps(result, indent=1))
 
 
