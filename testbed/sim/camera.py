@@ -13,7 +13,10 @@ poses, so the same ids); the world's copies are invisible to TinyRenderer (physi
 unchanged). Each frame renders the moving bodies in the world and takes, pixel by pixel,
 whichever of the two is nearer, as the depth test of one render would; the static image is
 kept while the view and light stay. A close-up window renders only the moving bodies whose
-bounds reach into its view. No shadows (a body's shadow on the table would need both).
+bounds reach into its view, and cuts its static layer out of the whole sensor's (a window is
+a whole-pixel region of the sensor: the cut-out is pixel for pixel the window's own render).
+No shadows (a body's shadow on the table would need both). tests/test_camera.py compares both
+with one render of everything.
 """
 
 from __future__ import annotations
@@ -58,8 +61,7 @@ class OverheadCamera:
         self.light = Light()
         self.static_client = static_client
         self.aabbs = aabbs
-        self._layer_key = None
-        self._layer = None
+        self._layers: dict[tuple, tuple] = {}  # static layers by (size, projection, view, light)
         self._next_due = 0.0
         self._set_matrices(spec)
 
@@ -114,21 +116,24 @@ class OverheadCamera:
                                                physicsClientId=self.client)
         intrinsics = CameraIntrinsics(w, h, self.spec.fov, near, far, tuple(self.view), tuple(projection),
                                       window=(u0, v0, sw, sh))
-        return self._render(now, w, h, projection, intrinsics, window=True)
+        whole = p.computeProjectionMatrix(x(0), x(sw), y(sh), y(0), near, far, physicsClientId=self.client)
+        crop = (slice(v0, v0 + h), slice(u0, u0 + w))
+        return self._render(now, w, h, projection, intrinsics, window=(sw, sh, whole, crop))
 
-    def _render(self, now: float, width: int, height: int, projection, intrinsics, window: bool = False) -> CameraFrame:
+    def _render(self, now: float, width: int, height: int, projection, intrinsics, window=None) -> CameraFrame:
+        """`window`: None for the whole view; for a close-up (sensor w, h, the whole sensor's
+        projection, the window's rows and columns in it), whose static layer is cut out of the
+        whole sensor's, rendered once per view and light (a window is a whole-pixel region of
+        the sensor, so the cut-out is the window's own render of those bodies)."""
         spec, light = self.spec, self.light
-        culled = self._outside(projection) if window else ()
+        culled = self._outside(projection) if window is not None else ()
         rgba, zbuf, seg = self._draw(self.client, width, height, projection, culled)
         if self.static_client is not None:
-            key = (width, height, tuple(projection), tuple(self.view), light)
-            if key == self._layer_key:
-                layer = self._layer
+            if window is None:
+                s_rgba, s_zbuf, s_seg = self._static_layer(width, height, projection)
             else:
-                layer = self._draw(self.static_client, width, height, projection)
-                if not window:  # a close-up's window moves with the hand: not worth keeping
-                    self._layer, self._layer_key = layer, key
-            s_rgba, s_zbuf, s_seg = layer
+                sw, sh, whole, crop = window
+                s_rgba, s_zbuf, s_seg = (a[crop] for a in self._static_layer(sw, sh, whole))
             behind = (seg < 0) | (s_zbuf < zbuf)
             rgba = np.where(behind[:, :, None], s_rgba, rgba)
             zbuf, seg = np.where(behind, s_zbuf, zbuf), np.where(behind, s_seg, seg)
@@ -137,6 +142,16 @@ class OverheadCamera:
             rgb = np.clip(rgb * np.asarray(light.tint, np.float32), 0, 255).astype(np.uint8)
         depth = (spec.far * spec.near / (spec.far - (spec.far - spec.near) * zbuf)).astype(np.float32)
         return CameraFrame(now, rgb, depth, seg, intrinsics, self.body_ids)
+
+    def _static_layer(self, width: int, height: int, projection):
+        """The static bodies' image at this size and projection, kept per view and light."""
+        key = (width, height, tuple(projection), tuple(self.view), self.light)
+        layer = self._layers.get(key)
+        if layer is None:
+            if len(self._layers) >= 4:  # a resize or a new light: drop the oldest
+                self._layers.pop(next(iter(self._layers)))
+            layer = self._layers[key] = self._draw(self.static_client, width, height, projection)
+        return layer
 
     def _draw(self, client: int, width: int, height: int, projection, hidden: tuple[int, ...] = ()):
         """One TinyRenderer image of `client` with `hidden` bodies left out (made transparent
