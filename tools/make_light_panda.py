@@ -3,14 +3,15 @@
 The overhead camera (PyBullet's TinyRenderer) pays for every triangle it is given, and the
 Panda's visual meshes are 101,000 triangles, half of a tabletop frame's render time
 (README, Speed). The scene needs the arm's silhouette, not its fillets: each visual mesh is
-simplified by vertex clustering (vertices merged per CELL-metre grid cell, about a pixel of
-the close-up at the arm's height; faces that collapse dropped), separately for each colour
+simplified by vertex clustering (vertices merged per CELL-metre grid cell, two pixels of the
+overhead frame at the table, four of the close-up; faces that collapse dropped: 101,735 ->
+9,831 triangles, a few pin-holes in the shell's shaded side), separately for each colour
 of its texture, so the white shell, the grey joints and the status lights keep their
 colours. The URDF, the collision meshes and the texture are copied unchanged, so the
 physics is the same; `testbed.tasks.loader.resolve_model` finds the project's copy before
 pybullet_data's, so every task naming `franka_panda/panda.urdf` loads it.
 
-    python tools/make_light_panda.py [--cell 0.008]
+    python tools/make_light_panda.py [--cell 0.012]
 
 The files it writes are committed (Apache-2.0, as the original: LICENSE.txt is copied).
 """
@@ -27,7 +28,7 @@ import trimesh
 from PIL import Image
 
 OUT = Path(__file__).resolve().parent.parent / "urdf" / "franka_panda"
-CELL = 0.008  # metres
+CELL = 0.012  # metres
 COLOUR_STEP = 32  # texture colours are told apart at this step (of 255)
 
 

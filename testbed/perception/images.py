@@ -73,12 +73,17 @@ def grey_world_gains(rgb: np.ndarray, reference: float = GREY_REFERENCE) -> np.n
     where the table dominates, so a tinted, brighter or dimmer light is largely undone; a
     close-up of the same camera at the same moment reuses these gains (its own mean is
     mostly hand, and would bleach the skin)."""
-    means = rgb.reshape(-1, 3).mean(axis=0)
+    # OpenCV's sum of 8-bit pixels is exact in a double, so this is numpy's mean to the bit,
+    # 100 x faster (it is taken for every frame)
+    means = np.asarray(cv2.sumElems(rgb)[:3]) / (rgb.shape[0] * rgb.shape[1])
     return reference / np.maximum(means, 1.0)
 
 
 def apply_gains(rgb: np.ndarray, gains: np.ndarray) -> np.ndarray:
-    return np.clip(rgb.astype(np.float32) * np.asarray(gains, np.float32), 0, 255).astype(np.uint8)
+    """Each channel times its gain, clipped and truncated to 8 bits: a per-channel lookup
+    table of clip(v * gain) over the 256 values (the same numbers as the product per pixel)."""
+    table = np.clip(np.arange(256, dtype=np.float32)[:, None] * np.asarray(gains, np.float32)[None, :], 0, 255)
+    return cv2.LUT(rgb, table.astype(np.uint8).reshape(256, 1, 3))
 
 
 def grey_world(rgb: np.ndarray, reference: float = GREY_REFERENCE) -> np.ndarray:
