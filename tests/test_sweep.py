@@ -120,6 +120,11 @@ def test_the_summary_table_and_the_plot():
     assert cells[1].rate == 0.25 and (cells[1].low, cells[1].high) == pytest.approx(wilson(1, 4))
     assert cells[1].first_failure == "step 2: suggested 'place green', not 'remove red' (3 of 3)"
     assert cells[0].latency_ms == 50.0 and cells[0].lag_s == pytest.approx(0.2)
+    # the right suggestion without the warning the step expected says so, not "X, not X"
+    quiet = {"step": 2, "expected": "grasp spoon", "suggested": "grasp spoon", "correction": False,
+             "expected_correction": True, "message": "expected a correction"}
+    [cell] = summarise([_row("other.yaml", 0.1, 0, False, quiet)])
+    assert cell.first_failure == "step 2: 'grasp spoon' shown without the correction expected (1 of 1)"
     lines = table(cells)
     assert len(lines) == 4 and " 25.0 %" in lines[2] and "[" in lines[2]
     # the plot: each point in its scenario's colour where its rate is

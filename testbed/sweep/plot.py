@@ -25,9 +25,11 @@ INK, GRID = (30, 30, 30), (225, 225, 225)
 
 
 def draw(cells: list[Cell], title: str = "pass rate against perception noise") -> np.ndarray:
-    """The figure as an RGB image."""
-    img = np.full((HEIGHT, WIDTH, 3), 255, np.uint8)
+    """The figure as an RGB image: WIDTH wide, or wider where a legend line needs it (the
+    plot's own area stays the same)."""
     x0, x1, y0, y1 = LEFT, WIDTH - RIGHT, HEIGHT - BOTTOM, TOP
+    longest = max([cv2.getTextSize(f"{c.scenario} (99-99 runs)", FONT, 0.45, 1)[0][0] for c in cells] or [0])
+    img = np.full((HEIGHT, max(WIDTH, x1 + 52 + longest + 12), 3), 255, np.uint8)
     noises = sorted({c.noise for c in cells}) or [0.0]
     span = (noises[-1] - noises[0]) or 0.1
     lo, hi = noises[0] - 0.06 * span, noises[-1] + 0.06 * span

@@ -85,8 +85,16 @@ def summarise(rows: list[dict]) -> list[Cell]:
 
 
 def _failure(first: dict) -> str:
-    return f"step {first['step']}: suggested {first['suggested']!r}, not {first['expected']!r}" \
-        if first.get("expected") is not None else f"step {first['step']}: {first['message']}"
+    """A first failing step in a few words: the wrong suggestion, the right one shown with the
+    wrong warning (a correction expected and not shown, or the reverse), or the step's message."""
+    step, expected, suggested = first["step"], first.get("expected"), first.get("suggested")
+    if expected is not None and suggested != expected:
+        return f"step {step}: suggested {suggested!r}, not {expected!r}"
+    wanted = first.get("expected_correction")
+    if wanted is not None and bool(first.get("correction")) != wanted:
+        how = "without the correction expected" if wanted else "as a correction, where none was expected"
+        return f"step {step}: {suggested!r} shown {how}"
+    return f"step {step}: {first['message']}"
 
 
 def table(cells: list[Cell]) -> list[str]:
