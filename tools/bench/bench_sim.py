@@ -54,10 +54,11 @@ def physics(seconds: float) -> dict:
 
 
 def ablations(seconds: float) -> dict:
-    """Steps a second with the human working, the scene as built against the scene with one
-    of its speed-ups undone (README, Speed): the pair cache sorted every step
-    (deterministicOverlappingPairs), or no body allowed to sleep (the hands still sleep when
-    they rest: hand.py puts them to sleep itself)."""
+    """Steps a second with the human working, measured as `physics` measures it (2 s of rest
+    first, then an action), the scene as built against the scene with one of its speed-ups
+    undone (README, Speed): the pair cache sorted every step (deterministicOverlappingPairs),
+    or no body allowed to sleep (the hands still sleep when they rest: hand.py puts them to
+    sleep itself)."""
     steps = int(seconds * PHYSICS_HZ)
 
     def sorted_pairs(world):
@@ -73,6 +74,7 @@ def ablations(seconds: float) -> dict:
         with World.build("tabletop", seed=0) as world:
             if undo is not None:
                 undo(world)
+            world.step(steps)
             world.human.start("place blue")
             t = time.perf_counter()
             world.step(steps)
