@@ -56,6 +56,7 @@ class ScenarioResult:
     seconds: float
     frames: int = 0  # camera frames the intention model read
     corrupted: int = 0  # of which perception noise replaced this many readings
+    simulated_s: float = 0.0  # the scene's clock at the end (for real-time factors; not in to_dict)
 
     @property
     def passed(self) -> bool:
@@ -130,6 +131,7 @@ def run_scenario(scenario: Scenario, method: str = "irl", noise: float = 0.0, no
             results.append(result)
             if on_step is not None:
                 on_step(result)
+        simulated = run.world.time
     return ScenarioResult(scenario.name, scenario.path, scenario.task.name, scenario.seed, method, noise,
                           tuple(results), time.perf_counter() - started, len(log.entries),
-                          intent.noise.corrupted if intent.noise is not None else 0)
+                          intent.noise.corrupted if intent.noise is not None else 0, simulated)

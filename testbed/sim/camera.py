@@ -172,9 +172,8 @@ class OverheadCamera:
                 np.asarray(seg, dtype=np.int32).reshape(height, width))
 
     def _outside(self, projection) -> tuple[int, ...]:
-        """Moving bodies whose bounds lie wholly outside the view of `projection`, and whose
-        links each have a single colour (PyBullet recolours a link's shapes all at once, so
-        only those can be left out and put back)."""
+        """Moving bodies whose bounds lie wholly outside the view of `projection` (`_hide`
+        leaves out those whose links each have a single colour)."""
         if self.aabbs is None:
             return ()
         clip = np.asarray(projection, float).reshape(4, 4).T @ np.asarray(self.view, float).reshape(4, 4).T
@@ -186,7 +185,7 @@ class OverheadCamera:
                 continue  # reaches behind the camera: keep it
             ndc = c[:, :2] / c[:, 3:4]
             if ((ndc[:, 0] < -1).all() or (ndc[:, 0] > 1).all() or (ndc[:, 1] < -1).all()
-                    or (ndc[:, 1] > 1).all()) and _one_colour_per_link(uid, self.client):
+                    or (ndc[:, 1] > 1).all()):
                 out.append(uid)
         return tuple(out)
 
@@ -199,20 +198,16 @@ class OverheadCamera:
                 "metres_per_pixel_at_table": s.distance / self.intrinsics.focal_px}
 
 
-def _one_colour_per_link(uid: int, client: int) -> bool:
-    colours: dict[int, tuple] = {}
-    for shape in p.getVisualShapeData(uid, physicsClientId=client):
-        if colours.setdefault(shape[1], shape[7]) != shape[7]:
-            return False
-    return True
-
-
 def _hide(uids: tuple[int, ...], client: int) -> list[tuple[int, int, tuple]]:
     """Make bodies transparent, link by link (TinyRenderer leaves such shapes out); what to
-    put back."""
+    put back. A body with a link of several colours is kept (PyBullet recolours a link's
+    shapes all at once, so it could not be put back as it was)."""
     restore = []
     for uid in uids:
-        links = {shape[1]: shape[7] for shape in p.getVisualShapeData(uid, physicsClientId=client)}
+        links: dict[int, tuple] = {}
+        shapes = p.getVisualShapeData(uid, physicsClientId=client)
+        if any(links.setdefault(shape[1], shape[7]) != shape[7] for shape in shapes):
+            continue
         for link, rgba in links.items():
             restore.append((uid, link, rgba))
             p.changeVisualShape(uid, link, rgbaColor=[1, 1, 1, 0], physicsClientId=client)

@@ -61,25 +61,13 @@ def physics_only(scenario) -> dict:
 
 
 def with_perception(scenario) -> dict:
-    from testbed.app import scenario_runner
+    from testbed.app.scenario_runner import run_scenario
 
-    seen = {}
-    close = scenario_runner.Headless.close
-
-    def keep_time(self):  # the simulated time the run reached, read as it closes
-        seen["simulated"] = self.world.time
-        close(self)
-
-    scenario_runner.Headless.close = keep_time
-    try:
-        t = time.perf_counter()
-        result = scenario_runner.run_scenario(scenario)
-        wall = time.perf_counter() - t
-    finally:
-        scenario_runner.Headless.close = close
-    simulated = seen["simulated"]
-    return {"simulated_s": round(simulated, 2), "wall_s": round(wall, 2),
-            "realtime_factor": round(simulated / wall, 2), "frames": result.frames,
+    t = time.perf_counter()
+    result = run_scenario(scenario)
+    wall = time.perf_counter() - t
+    return {"simulated_s": round(result.simulated_s, 2), "wall_s": round(wall, 2),
+            "realtime_factor": round(result.simulated_s / wall, 2), "frames": result.frames,
             "passed": result.passed, "steps_ok": sum(s.ok for s in result.steps), "steps": len(result.steps)}
 
 
