@@ -117,3 +117,70 @@ def test_bad_files_exit_2_naming_the_file_and_field(tmp_path, capsys, doc, field
 def test_unreadable_file_exits_2(tmp_path, capsys):
     assert main(["irl", "fit", str(tmp_path / "missing.json")]) == 2
     assert "missing.json" in capsys.readouterr().err
+
+
+def sparse_rows(transitions, dense_every=0):
+    """The same matrices with each row as {"to": [...], "p": [...]} (every `dense_every`-th row
+    kept as S probabilities: the two kinds mixed)."""
+    out = []
+    for rows in transitions:
+        out.append([row if dense_every and s % dense_every == 0 else
+                    {"to": [j for j, p in enumerate(row) if p], "p": [p for p in row if p]}
+                    for s, row in enumerate(rows)])
+    return out
+
+
+@pytest.mark.parametrize("dense_every", [0, 3])
+def test_sparse_rows_give_the_dense_files_answer(tmp_path, capsys, dense_every):
+    dense = mdp_document()
+    _, expected = run_json(capsys, "irl", "fit", str(write(tmp_path, dense, "dense.json")), "--json")
+    doc = mdp_document(transitions=sparse_rows(dense["transitions"], dense_every))
+    assert any(isinstance(row, dict) for row in doc["transitions"][0])
+    code, got = run_json(capsys, "irl", "fit", str(write(tmp_path, doc, "sparse.json")), "--json")
+    assert code == 0
+    for key in ("reward", "policy", "margins", "objective", "tied_states", "degenerate"):
+        assert got[key] == expected[key], key
+
+
+def _with_row(row, a=0, s=0):
+    doc = mdp_document(transitions=sparse_rows(mdp_document()["transitions"]))
+    doc["transitions"][a][s] = row
+    return doc
+
+
+@pytest.mark.parametrize("doc, field", [
+    (_with_row({"to": [0, 12], "p": [0.5, 0.5]}), "transitions[0][0].to: expected a list of state indices in 0..9"),
+    (_with_row({"to": [0, 1], "p": [1.0]}), "transitions[0][0].p: expected 2 finite probabilities"),
+    (_with_row({"to": [1, 1], "p": [0.5, 0.5]}, s=2), "transitions[0][2].to: expected each successor once"),
+    (_with_row({"to": [1], "p": [1.0], "q": 0}), 'transitions[0][0]: expected an object with exactly "to" and "p"'),
+    (_with_row({"to": [1], "p": [2.0]}), "transitions[0][0]: expected a stochastic row"),
+    (_with_row({"to": [1], "p": ["1"]}), "transitions[0][0].p"),
+    (_with_row([0.5, 0.5]), "transitions[0][0]: expected 10 finite probabilities"),
+    (_with_row({"to": [True], "p": [1.0]}), "transitions[0][0].to"),
+    (_with_row({"to": [2, True], "p": [0.5, 0.5]}), "transitions[0][0].to"),
+])
+def test_bad_sparse_rows_exit_2_naming_the_row(tmp_path, capsys, doc, field):
+    path = write(tmp_path, doc)
+    assert main(["irl", "fit", str(path), "--json"]) == 2
+    error = json.loads(capsys.readouterr().out)
+    assert str(path) in error["message"] and field in error["message"], error["message"]
+
+
+def test_actions_with_different_numbers_of_rows_are_bad_input(tmp_path, capsys):
+    doc = mdp_document(transitions=sparse_rows(mdp_document()["transitions"]))
+    doc["transitions"][1] = doc["transitions"][1][:-1]
+    assert main(["irl", "fit", str(write(tmp_path, doc)), "--json"]) == 2
+    assert "A lists of the same S rows" in json.loads(capsys.readouterr().out)["message"]
+
+
+def test_a_fit_loads_only_its_solver(tmp_path):
+    # a one-shot command pays for what it uses: no modelling layer, no scipy.optimize, and,
+    # below DENSE_SOLVE_MAX states, no scipy.sparse.linalg (70 ms to import)
+    path = write(tmp_path, mdp_document())
+    heavy = ("cvxpy", "scipy.optimize", "scipy.sparse.linalg", "torch", "pybullet", "viser")
+    code = ("import contextlib, io, json, sys\nfrom testbed.cli import main\n"
+            f"with contextlib.redirect_stdout(io.StringIO()):\n    code = main(['irl', 'fit', {str(path)!r}, '--json'])\n"
+            f"print(json.dumps([code, sorted(m for m in {heavy!r} if m in sys.modules)]))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout.strip().splitlines()[-1]) == [0, []]

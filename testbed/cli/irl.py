@@ -8,7 +8,10 @@
 
 MDP.json is one object:
     gamma        discount in [0, 1)
-    transitions  A x S x S nested lists: transitions[a][s][s'] = P(s, a, s')
+    transitions  A x S rows: transitions[a][s] is the distribution P(s, a, .), either as S
+                 probabilities (transitions[a][s][s'] = P(s, a, s')) or, for sparse rows, as
+                 {"to": [s', ...], "p": [P(s, a, s'), ...]} listing only the successors
+                 (unlisted states 0); the two kinds may be mixed
     policy       S action indices: the demonstrated action of each state
     available    optional, A x S booleans (the same leading axis as transitions):
                  available[a][s] says whether action a is possible in state s. Rows of
@@ -83,13 +86,8 @@ def load(path: Path) -> tuple[MDP, np.ndarray, float, float]:
     r_max = _number(doc.get("r_max", R_MAX), "r_max", "a number > 0", source, lambda x: x > 0)
     l1 = _number(doc.get("l1_penalty", LAMBDA), "l1_penalty", "a number >= 0", source, lambda x: x >= 0)
 
-    transitions = _array(doc["transitions"], "transitions", 3, "an A x S x S array of probabilities", source)
-    n_actions, n_states = transitions.shape[0], transitions.shape[1]
-    if transitions.shape[2] != n_states or n_states == 0 or n_actions == 0:
-        raise BadInput(source, Problem("transitions", "an A x S x S array (square per action)",
-                                       f"shape {list(transitions.shape)}"))
-    if not np.all(np.isfinite(transitions)):
-        raise BadInput(source, Problem("transitions", "finite probabilities", "NaN or infinity"))
+    transitions = _transitions(doc["transitions"], source)
+    n_actions, n_states = len(transitions), transitions[0].shape[0]
 
     available = None
     if "available" in doc:
@@ -118,13 +116,106 @@ def load(path: Path) -> tuple[MDP, np.ndarray, float, float]:
                 raise BadInput(source, Problem(key, f"a list of {n} names", repr(raw)[:60]))
             names[key] = raw
 
-    mdp = MDP.build(list(transitions), float(gamma), None if available is None else available.T,
+    mdp = MDP.build(transitions, float(gamma), None if available is None else available.T,
                     names.get("states"), names.get("actions"), source=source)
     raw_policy = doc["policy"]
     if not (isinstance(raw_policy, list) and all(isinstance(a, int) and not isinstance(a, bool) for a in raw_policy)):
         raise BadInput(source, Problem("policy", f"a list of {n_states} integer action indices", repr(raw_policy)[:60]))
     policy = mdp.check_policy(raw_policy, source=source)
     return mdp, policy, float(r_max), float(l1)
+
+
+def _transitions(raw, source: str) -> list:
+    """The A matrices P_a from `transitions` (dense rows, {"to", "p"} rows, or both)."""
+    import scipy.sparse as sp
+
+    if not (isinstance(raw, list) and raw and all(isinstance(rows, list) for rows in raw)):
+        raise BadInput(source, Problem("transitions", "A lists of S rows (an A x S x S array)",
+                                       type(raw).__name__ if not isinstance(raw, list) else "other values"))
+    if not any(isinstance(row, dict) for rows in raw for row in rows):
+        dense = _array(raw, "transitions", 3, "an A x S x S array of probabilities", source)
+        if dense.shape[2] != dense.shape[1] or dense.shape[1] == 0:
+            raise BadInput(source, Problem("transitions", "an A x S x S array (square per action)",
+                                           f"shape {list(dense.shape)}"))
+        if not np.all(np.isfinite(dense)):
+            raise BadInput(source, Problem("transitions", "finite probabilities", "NaN or infinity"))
+        return list(dense)
+    n_states = len(raw[0])
+    if n_states == 0 or any(len(rows) != n_states for rows in raw):
+        raise BadInput(source, Problem("transitions", "A lists of the same S rows", f"{[len(r) for r in raw]} rows"))
+    mats = []
+    for a, rows in enumerate(raw):
+        mat = _sparse_rows_fast(rows, n_states)
+        if mat is None:  # something is wrong or dense: row by row, naming the row at fault
+            cols, vals, counts = [], [], []
+            for s, row in enumerate(rows):
+                to, p = _row(row, n_states, f"transitions[{a}][{s}]", source)
+                cols.append(to)
+                vals.append(p)
+                counts.append(len(to))
+            indptr = np.concatenate([[0], np.cumsum(counts)])
+            mat = sp.csr_array((np.concatenate(vals), np.concatenate(cols), indptr), shape=(n_states, n_states))
+        mats.append(mat)
+    return mats
+
+
+def _sparse_rows_fast(rows: list, n_states: int):
+    """One action's matrix when every row is a well-formed {"to", "p"} object, checked in bulk
+    (about ten times faster than row by row on 400 x 40 entries); None otherwise."""
+    import itertools
+
+    import scipy.sparse as sp
+
+    if not all(type(row) is dict and len(row) == 2 and "to" in row and "p" in row for row in rows):
+        return None
+    to, p = [row["to"] for row in rows], [row["p"] for row in rows]
+    if not all(type(x) is list for x in itertools.chain(to, p)):
+        return None
+    counts = np.fromiter(map(len, to), dtype=np.int64, count=len(rows))
+    if not np.array_equal(counts, np.fromiter(map(len, p), dtype=np.int64, count=len(rows))):
+        return None
+    cols, vals = list(itertools.chain.from_iterable(to)), list(itertools.chain.from_iterable(p))
+    if not (all(type(j) is int for j in cols) and all(type(x) in (float, int) for x in vals)):
+        return None  # (JSON's true and false are bool, not int)
+    cols, vals = np.array(cols, dtype=np.int64), np.array(vals, dtype=float)
+    if cols.size and (cols.min() < 0 or cols.max() >= n_states):
+        return None
+    if not np.all(np.isfinite(vals)):
+        return None
+    indptr = np.concatenate([[0], np.cumsum(counts)])
+    mat = sp.csr_array((vals, cols, indptr), shape=(n_states, n_states))
+    mat.sort_indices()
+    row_of = np.repeat(np.arange(len(rows)), counts)
+    if np.any((np.diff(mat.indices) == 0) & (np.diff(row_of) == 0)):
+        return None  # a successor listed twice in a row
+    return mat
+
+
+def _row(row, n_states: int, field: str, source: str) -> tuple[np.ndarray, np.ndarray]:
+    """(successor indices, probabilities) of one row, dense or {"to", "p"}."""
+    if isinstance(row, dict):
+        if set(row) != {"to", "p"}:
+            raise BadInput(source, Problem(field, 'an object with exactly "to" and "p"', f"keys {sorted(row)}"))
+        to, p = row["to"], row["p"]
+        if not (isinstance(to, list) and all(isinstance(j, int) and not isinstance(j, bool) and 0 <= j < n_states
+                                             for j in to)):
+            raise BadInput(source, Problem(f"{field}.to", f"a list of state indices in 0..{n_states - 1}",
+                                           repr(to)[:60]))
+        if len(set(to)) != len(to):
+            raise BadInput(source, Problem(f"{field}.to", "each successor once", "a repeated index"))
+        if not (isinstance(p, list) and len(p) == len(to) and all(
+                isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in p)):
+            raise BadInput(source, Problem(f"{field}.p", f"{len(to)} finite probabilities, one per successor",
+                                           repr(p)[:60]))
+        order = np.argsort(to, kind="stable")
+        return np.asarray(to, dtype=np.int64)[order], np.asarray(p, dtype=float)[order]
+    if not (isinstance(row, list) and len(row) == n_states and all(
+            isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) for x in row)):
+        raise BadInput(source, Problem(field, f"{n_states} finite probabilities or {{\"to\": ..., \"p\": ...}}",
+                                       repr(row)[:60]))
+    dense = np.asarray(row, dtype=float)
+    to = np.nonzero(dense)[0]
+    return to, dense[to]
 
 
 def _number(value, field: str, expected: str, source: str, ok) -> float:

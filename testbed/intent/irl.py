@@ -40,7 +40,10 @@ breaks every tie toward the demonstrated action, then the lowest action index
 (`mdp.greedy_policy`). The degenerate optimum R = 0 (lambda at or above the MDP's critical
 lambda, where every action ties and the policy carries no information) is flagged with a
 message, never returned silently; `critical_lambda` computes the threshold and
-`lambda_sweep` runs the LP over a range of lambda, as Ng & Russell choose theirs.
+`lambda_sweep` runs the LP over a range of lambda, as Ng & Russell choose theirs. `fit`
+computes the critical lambda only for a degenerate answer, and proves that answer without the
+fit's LP where it can: from a known critical lambda, or from a dual certificate
+(irl_certificate.py), so a degenerate fit costs one LP, not two.
 """
 
 from __future__ import annotations
@@ -58,11 +61,21 @@ import scipy.sparse as sp
 
 from testbed.errors import BadInput, Problem
 from testbed.intent.constants import LAMBDA, R_MAX, TIE_TOLERANCE, ZERO_REWARD_TOLERANCE
+from testbed.intent.irl_certificate import SAFETY, dual_bound
 from testbed.intent.mdp import MDP, evaluate_policy, reward_from_states, value_iteration
 
 FORMULATIONS = ("scalable", "dense")
-METHODS = ("clarabel", "highs-ipm", "highs-ds", "highs", "cvxpy")
+METHODS = ("clarabel", "piqp", "highs-ipm", "highs-ds", "highs", "cvxpy")
 DEFAULT_METHOD = "clarabel"
+PIQP_MAX_STATES = 500
+"""The critical lambda's LP (whatever solved the fit: its optimal value is unique) goes to
+PIQP up to this many states and to Clarabel above. PIQP (a proximal interior point method,
+bounds native, a KKT system of the variables and equalities only) is the faster on small
+dense problems, Clarabel's supernodal factorisation on large sparse ones. Best of 2 to 5 side
+by side on this 2-core machine, random MDPs with 5 actions (states x successors per pair):
+400 x 40, PIQP 0.60 s, Clarabel 1.06 s; 600 x 4, 0.73 s and 0.71 s; 800 x 4, 2.24 s and
+1.04 s; 1000 x 4, 3.45 s and 1.55 s."""
+PIQP_TOLERANCE = 1e-10  # residuals and duality gap (checked: PIQP's default leaves a 6e-9 gap)
 CLARABEL_TOLERANCE = 1e-10  # duality gap and feasibility (Clarabel's default 1e-8 leaves a 1e-9 lambda of 0)
 
 
@@ -218,14 +231,32 @@ def solve_scalable(mdp: MDP, policy: np.ndarray, l1_penalty: float = LAMBDA, r_m
     c, a_ub, a_eq, lower, upper = _scalable_matrices(mdp, pairs, l1_penalty, r_max)
     x, value = _solve_lp(c, a_ub, np.zeros(a_ub.shape[0]), a_eq, lower, upper, method, source, "scalable")
     reward = x[n:2 * n] - x[2 * n:3 * n]
-    solver = "clarabel" if method == "clarabel" else f"scipy/{method}"
+    solver = method if method in ("clarabel", "piqp") else f"scipy/{method}"
     return LpSolution(reward, -value, "scalable", solver, time.perf_counter() - t0)
 
 
 def _solve_lp(c, a_ub, b_ub, a_eq, lower, upper, method: str, source: str, formulation: str):
     """min c x s.t. a_ub x <= b_ub, a_eq x = 0, lower <= x <= upper: (x, min value).
     "clarabel": Clarabel's own API (a zero cone for the equalities, the non-negative cone for
-    the rest, finite bounds as rows); otherwise scipy's linprog with that HiGHS method."""
+    the rest, finite bounds as rows); "piqp": PIQP's sparse API (bounds native, the duality
+    gap checked); otherwise scipy's linprog with that HiGHS method."""
+    if method == "piqp":
+        import piqp
+
+        solver = piqp.SparseSolver()
+        settings = solver.settings
+        settings.verbose = False
+        settings.eps_abs = settings.eps_rel = PIQP_TOLERANCE
+        settings.check_duality_gap = True
+        settings.eps_duality_gap_abs = settings.eps_duality_gap_rel = PIQP_TOLERANCE
+        n = len(c)
+        solver.setup(P=sp.csc_matrix((n, n)), c=np.asarray(c, float), A=sp.csc_matrix(a_eq),
+                     b=np.zeros(a_eq.shape[0]), G=sp.csc_matrix(a_ub), h_l=np.full(a_ub.shape[0], -np.inf),
+                     h_u=np.asarray(b_ub, float), x_l=np.asarray(lower, float), x_u=np.asarray(upper, float))
+        status = solver.solve()
+        if status != piqp.PIQP_SOLVED:
+            raise _fail(source, formulation, f"PIQP: {status}")
+        return np.asarray(solver.result.x, dtype=float), float(solver.result.info.primal_obj)
     if method == "clarabel":
         import clarabel
 
@@ -273,14 +304,17 @@ def _scalable_cvxpy(mdp, pairs, l1_penalty, r_max, source, t0) -> LpSolution:
                       "cvxpy/HIGHS", time.perf_counter() - t0)
 
 
-def critical_lambda(mdp: MDP, policy, method: str = DEFAULT_METHOD, source: str = "IRL problem") -> float:
+def critical_lambda(mdp: MDP, policy, method: str | None = None, source: str = "IRL problem") -> float:
     """The smallest lambda at which R = 0 is optimal: max sum_s t_s over ||R||_1 <= 1.
 
     Eq. 4's margin term is concave and positively homogeneous in R, so R = 0 is optimal iff
     lambda >= max_{||R||_1 = 1} sum_s min_a margin. 0 means no reward makes the demonstrated
     action strictly better anywhere. Only the optimal value matters here (it is unique), so
-    every method gives the same number; "cvxpy" is solved as "highs".
+    every method gives the same number; "cvxpy" is solved as "highs". Default method: PIQP up
+    to PIQP_MAX_STATES states, Clarabel above.
     """
+    if method is None:
+        method = "piqp" if mdp.n_states <= PIQP_MAX_STATES else "clarabel"
     policy = mdp.check_policy(policy, source=source)
     pairs = competing_pairs(mdp, policy)
     n, k = mdp.n_states, len(pairs.competing)
@@ -383,21 +417,44 @@ def _check_parameters(l1_penalty, r_max, formulation, source) -> None:
 
 
 def fit(mdp: MDP, policy, *, l1_penalty: float = LAMBDA, r_max: float = R_MAX,
-        formulation: str = "scalable", method: str = DEFAULT_METHOD, source: str | None = None) -> IrlResult:
-    """Solve eq. 4 for the demonstrated `policy` (one action per state) and report on it."""
+        formulation: str = "scalable", method: str = DEFAULT_METHOD, source: str | None = None,
+        known_critical_lambda: float | None = None) -> IrlResult:
+    """Solve eq. 4 for the demonstrated `policy` (one action per state) and report on it.
+
+    The scalable formulation first tries to prove R = 0 optimal without the LP: with the
+    MDP's critical lambda when the caller knows it (`known_critical_lambda`, lambda_sweep),
+    else by a dual certificate (irl_certificate: a dual point bounding lambda_c below
+    lambda). Proven degenerate, only the critical lambda's LP runs; otherwise the fit's LP
+    decides, and the critical lambda is computed only if that came out degenerate. The
+    dense formulation is the textbook reference and always solves its LP.
+    """
     source = source or mdp.source
     _check_parameters(l1_penalty, r_max, formulation, source)
     policy = mdp.check_policy(policy, source=source)
+    l1_penalty, r_max = float(l1_penalty), float(r_max)
+    lp = None
     if formulation == "dense":
-        lp = solve_dense(mdp, policy, float(l1_penalty), float(r_max), source=source)
-    else:
-        lp = solve_scalable(mdp, policy, float(l1_penalty), float(r_max), method=method, source=source)
-    return analyse(mdp, policy, lp, float(l1_penalty), float(r_max), method, source)
+        lp = solve_dense(mdp, policy, l1_penalty, r_max, source=source)
+    elif known_critical_lambda is not None:
+        if l1_penalty > known_critical_lambda * (1.0 + SAFETY):
+            lp = LpSolution(np.zeros(mdp.n_states), 0.0, "scalable",
+                            f"none: lambda above the critical lambda {known_critical_lambda:.6g}", 0.0)
+    elif l1_penalty > 0.0:
+        t0 = time.perf_counter()
+        bound = dual_bound(competing_pairs(mdp, policy), mdp.gamma, target=l1_penalty)
+        if bound.proves_zero_reward(l1_penalty):
+            lp = LpSolution(np.zeros(mdp.n_states), 0.0, "scalable",
+                            f"none: a dual certificate bounds the critical lambda by {bound.bound:.4g}",
+                            time.perf_counter() - t0)
+    if lp is None:
+        lp = solve_scalable(mdp, policy, l1_penalty, r_max, method=method, source=source)
+    return analyse(mdp, policy, lp, l1_penalty, r_max, source, known_critical_lambda)
 
 
 def analyse(mdp: MDP, policy: np.ndarray, lp: LpSolution, l1_penalty: float, r_max: float,
-            method: str = DEFAULT_METHOD, source: str = "IRL problem") -> IrlResult:
-    """Everything `IrlResult` reports, recomputed from the LP's reward."""
+            source: str = "IRL problem", known_critical_lambda: float | None = None) -> IrlResult:
+    """Everything `IrlResult` reports, recomputed from the LP's reward (and, if it came out
+    degenerate, the critical lambda: `known_critical_lambda`, else its LP)."""
     reward = np.clip(lp.reward, -r_max, r_max)
     degenerate = float(np.max(np.abs(reward), initial=0.0)) <= ZERO_REWARD_TOLERANCE * r_max
     if degenerate:
@@ -415,7 +472,12 @@ def analyse(mdp: MDP, policy: np.ndarray, lp: LpSolution, l1_penalty: float, r_m
     optimal = bool(np.all(gaps <= tol))
     lam_c = None
     if degenerate:
-        lam_c = critical_lambda(mdp, policy, method=method, source=source) if len(competing) else 0.0
+        if not len(competing):
+            lam_c = 0.0
+        elif known_critical_lambda is not None:
+            lam_c = float(known_critical_lambda)
+        else:
+            lam_c = critical_lambda(mdp, policy, source=source)
         if len(competing) == 0:
             message = ("degenerate: R = 0, no state has a second available action, so no reward can "
                        "prefer the demonstrated policy; every action is optimal and the policy says nothing")
@@ -478,7 +540,7 @@ def lambda_sweep(mdp: MDP, policy, lambdas: Sequence[float] | None = None, *, r_
     and the paper's 0.65): how sparse R gets, how many states tie, where R collapses to 0."""
     source = source or mdp.source
     policy = mdp.check_policy(policy, source=source)
-    lam_c = critical_lambda(mdp, policy, method=method, source=source)
+    lam_c = critical_lambda(mdp, policy, source=source)
     if lambdas is None:
         grid = np.linspace(0.0, 1.2 * max(lam_c, LAMBDA), 11)
         lambdas = sorted(set(np.round(grid, 12).tolist()) | {LAMBDA})
@@ -486,7 +548,7 @@ def lambda_sweep(mdp: MDP, policy, lambdas: Sequence[float] | None = None, *, r_
     tol = ZERO_REWARD_TOLERANCE * r_max
     for lam in lambdas:
         res = fit(mdp, policy, l1_penalty=float(lam), r_max=r_max, formulation=formulation,
-                  method=method, source=source)
+                  method=method, source=source, known_critical_lambda=lam_c)
         finite = res.margins[~np.isnan(res.margins)]
         points.append(SweepPoint(
             l1_penalty=float(lam), objective=res.objective, l1_norm=float(np.sum(np.abs(res.reward))),

@@ -21,7 +21,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 
 from testbed.errors import BadInput, Problem
 from testbed.intent.constants import STOCHASTIC_TOLERANCE, TIE_TOLERANCE
@@ -297,14 +296,50 @@ def q_values(mdp: MDP, r: np.ndarray, values: np.ndarray) -> np.ndarray:
     return q
 
 
+DENSE_SOLVE_MAX = 1000
+"""Up to this many states eq. 1's system I - gamma P_pi is solved dense (LAPACK: about 5 ms
+at 400 states, 60 ms at 1000), which also spares scipy.sparse.linalg's 70 ms import in a
+one-shot command (`testbed irl fit`); above it, by a sparse LU (SuperLU)."""
+
+
+class PolicySystem:
+    """Eq. 1's matrix I - gamma P_pi, factored once: `solve(b)` is (I - gamma P_pi)^-1 b and
+    `solve_transposed(b)` is (I - gamma P_pi)^-T b (dense inverse up to DENSE_SOLVE_MAX
+    states, sparse LU above)."""
+
+    def __init__(self, p_pi, gamma: float) -> None:
+        n = p_pi.shape[0]
+        if n <= DENSE_SOLVE_MAX:
+            self._inverse = np.linalg.inv(np.eye(n) - gamma * sp.csr_array(p_pi).toarray())
+            self._lu = None
+        else:
+            from scipy.sparse.linalg import splu
+
+            self._inverse = None
+            self._lu = splu(sp.csc_array(sp.eye_array(n) - gamma * p_pi))
+
+    def solve(self, b: np.ndarray) -> np.ndarray:
+        return self._inverse @ b if self._lu is None else self._lu.solve(b)
+
+    def solve_transposed(self, b: np.ndarray) -> np.ndarray:
+        return self._inverse.T @ b if self._lu is None else self._lu.solve(b, trans="T")
+
+
 def evaluate_policy(mdp: MDP, policy, r: np.ndarray) -> np.ndarray:
-    """Eq. 1 for a deterministic policy: V = (I - gamma P_pi)^-1 r_pi, by a sparse solve."""
+    """Eq. 1 for a deterministic policy: V = (I - gamma P_pi)^-1 r_pi, by a direct solve
+    (dense LAPACK up to DENSE_SOLVE_MAX states, sparse SuperLU above)."""
     policy = np.asarray(policy, dtype=int)
     r_pi = np.asarray(r, dtype=float)[np.arange(mdp.n_states), policy]
     if mdp.gamma == 0.0:
         return r_pi.copy()
-    system = sp.csc_array(sp.eye_array(mdp.n_states) - mdp.gamma * mdp.policy_matrix(policy))
-    return np.asarray(spla.spsolve(system, r_pi), dtype=float).reshape(mdp.n_states)
+    p_pi = mdp.policy_matrix(policy)
+    if mdp.n_states <= DENSE_SOLVE_MAX:
+        system = np.eye(mdp.n_states) - mdp.gamma * p_pi.toarray()
+        return np.linalg.solve(system, r_pi)
+    from scipy.sparse.linalg import spsolve
+
+    system = sp.csc_array(sp.eye_array(mdp.n_states) - mdp.gamma * p_pi)
+    return np.asarray(spsolve(system, r_pi), dtype=float).reshape(mdp.n_states)
 
 
 def tie_tolerance(mdp: MDP, r: np.ndarray) -> float:

@@ -1,17 +1,18 @@
 """Benchmark of the LP IRL (the IRL paper, eq. 4): the dense formulation beside the scalable one.
 
     .venv/bin/python tools/bench/bench_irl.py [--sizes 16,100,400,1000] [--actions 5]
-        [--successors 4] [--dense-max 1000] [--methods clarabel,highs-ipm,cvxpy] [--seed 0]
-        [--cli-states 400] [--cli-successors 40]
+        [--successors 4] [--dense-max 1000] [--methods clarabel,piqp,highs-ipm,cvxpy] [--seed 0]
+        [--cli-states 400] [--cli-successors 40] [--cli-repeats 3]
 
 On seeded random sparse MDPs (`testbed.intent.random_mdp`: each (s, a) reaches `successors`
 states with Dirichlet(1) probabilities, every action available) with a planted demonstrated
 policy (optimal under a uniform random reward), at lambda = 0.65, R_max = 1, gamma = 0.5:
 - dense: eq. 4 with the explicit inverse (I - gamma P_a*)^-1, m x S dense constraint matrix,
   built and solved in cvxpy with HiGHS;
-- scalable: V as a variable, (I - gamma P_a*) V = R sparse, solved by HiGHS through
-  scipy.optimize.linprog ("highs-ipm", interior point + crossover; "highs-ds", dual simplex)
-  or through cvxpy ("cvxpy").
+- scalable: V as a variable, (I - gamma P_a*) V = R sparse, solved by Clarabel ("clarabel",
+  the default) or PIQP ("piqp", the critical lambda's solver) through their own APIs, by HiGHS
+  through scipy.optimize.linprog ("highs-ipm", interior point + crossover; "highs-ds", dual
+  simplex) or through cvxpy ("cvxpy").
 Every timing is build + solve of one LP (`LpSolution.seconds`), best of `repeats`. For each
 result: the objective (recomputed from R), whether the demonstrated policy is optimal under
 the returned R (value iteration, eq. 2), whether R = 0 (degenerate). The dense program is
@@ -20,9 +21,13 @@ canonicalisation of it grow quadratically in memory and worse in time. Not a tes
 
 `cli`: the denser case as a user meets it, `testbed irl fit MDP.json` in a fresh process
 (process start, imports, reading the file, the LP, and the critical lambda where the fit is
-degenerate) on a --cli-states MDP with --cli-successors successors per pair, the default
-scalable LP against `--formulation dense`: wall seconds of each, and both objectives.
-Prints one JSON object.
+degenerate) on a --cli-states MDP with --cli-successors successors per pair (the file lists
+each row's successors, {"to": [...], "p": [...]}), the default scalable LP against
+`--formulation dense`, alternately, --cli-repeats times each: wall seconds (each run, the
+best and the median), the ratios of the medians and of the bests, and both objectives. At
+lambda = 0.65 this MDP is degenerate (its critical lambda is 0.31): the scalable path proves
+that by a dual certificate and solves only the critical lambda's LP; the dense one solves eq.
+4 in cvxpy, then the same critical-lambda LP. Prints one JSON object.
 """
 
 from __future__ import annotations
@@ -93,23 +98,36 @@ def cli_fit(args) -> dict:
     mdp = random_sparse_mdp(n, args.actions, successors=args.cli_successors, gamma=GAMMA, seed=args.seed + n)
     policy, _ = planted_policy(mdp, seed=args.seed + n + 1)
     out: dict = {"states": n, "actions": args.actions, "successors": args.cli_successors}
+    def rows(m):
+        return [{"to": m.indices[m.indptr[s]:m.indptr[s + 1]].tolist(), "p": m.data[m.indptr[s]:m.indptr[s + 1]].tolist()}
+                for s in range(m.shape[0])]
+
+    variants = (("scalable", []), ("dense", ["--formulation", "dense"]))
+    walls: dict[str, list[float]] = {name: [] for name, _ in variants}
     with tempfile.TemporaryDirectory() as tmp:
         path = Path(tmp) / "mdp.json"
         path.write_text(json.dumps({"gamma": mdp.gamma, "policy": [int(a) for a in policy],
-                                    "transitions": [m.toarray().tolist() for m in mdp.transitions]}))
+                                    "transitions": [rows(m) for m in mdp.transitions]}))
         out["file_mb"] = round(path.stat().st_size / 1e6, 1)
         testbed = [str(Path(sys.executable).with_name("testbed"))]
-        for name, extra in (("scalable", []), ("dense", ["--formulation", "dense"])):
-            t = time.perf_counter()
-            done = subprocess.run(testbed + ["irl", "fit", str(path), "--json", *extra], capture_output=True, text=True)
-            seconds = time.perf_counter() - t
-            if done.returncode != 0:
-                raise SystemExit(f"testbed irl fit ({name}) exited {done.returncode}: {done.stderr[-2000:]}")
-            res = json.loads(done.stdout)
-            out[name] = {"wall_seconds": round(seconds, 2), "lp_seconds": round(res["seconds"], 3),
-                         "solver": res["solver"], "objective": res["objective"],
-                         "degenerate": res["degenerate"], "critical_lambda": res["critical_lambda"]}
-    out["dense_over_scalable_wall"] = round(out["dense"]["wall_seconds"] / out["scalable"]["wall_seconds"], 2)
+        for _ in range(args.cli_repeats):
+            for name, extra in variants:
+                t = time.perf_counter()
+                done = subprocess.run(testbed + ["irl", "fit", str(path), "--json", *extra],
+                                      capture_output=True, text=True)
+                walls[name].append(time.perf_counter() - t)
+                if done.returncode != 0:
+                    raise SystemExit(f"testbed irl fit ({name}) exited {done.returncode}: {done.stderr[-2000:]}")
+                res = json.loads(done.stdout)
+                out[name] = {"lp_seconds": round(res["seconds"], 3), "solver": res["solver"],
+                             "objective": res["objective"], "degenerate": res["degenerate"],
+                             "critical_lambda": res["critical_lambda"]}
+    for name, _ in variants:
+        w = sorted(walls[name])
+        out[name] |= {"wall_seconds": [round(x, 2) for x in walls[name]], "best": round(w[0], 2),
+                      "median": round(w[len(w) // 2], 2)}
+    out["dense_over_scalable_median"] = round(out["dense"]["median"] / out["scalable"]["median"], 2)
+    out["dense_over_scalable_best"] = round(out["dense"]["best"] / out["scalable"]["best"], 2)
     return out
 
 
@@ -122,7 +140,8 @@ def main() -> None:
                         help="skip the dense formulation above this many states")
     parser.add_argument("--cli-states", type=int, default=400)
     parser.add_argument("--cli-successors", type=int, default=40)
-    parser.add_argument("--methods", default="clarabel,highs-ipm,cvxpy",
+    parser.add_argument("--cli-repeats", type=int, default=3, help="fresh processes of each, alternately")
+    parser.add_argument("--methods", default="clarabel,piqp,highs-ipm,cvxpy",
                         help="scalable solvers, from " + ", ".join(irl.METHODS))
     parser.add_argument("--repeats", type=int, default=1)
     parser.add_argument("--seed", type=int, default=0)
