@@ -282,10 +282,16 @@ def test_with_an_address_the_sweep_joins_a_running_cluster(serial_rows, local_ra
     assert deterministic(row) == next(deterministic(r) for r in serial_rows if (r["seed"], r["noise"]) == (1, 0.0))
 
 
+def _interruptible() -> None:
+    """In the child: Ctrl-C's default. A test run started in the background (`make test &`)
+    ignores SIGINT, children inherit that, and Python then installs no KeyboardInterrupt."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def test_an_interrupted_sweep_resumed_runs_only_the_jobs_without_a_row(serial_rows, tmp_path):
     args = [SHORT, "--seeds", "0-2", "--backend", "serial", "--out", tmp_path]
     first = subprocess.Popen([sys.executable, "-m", "testbed.cli", "sweep", *map(str, args)],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=_interruptible)
     results = tmp_path / "results.jsonl"
     end = time.monotonic() + 300
     while time.monotonic() < end and not (results.exists() and results.read_text().count("\n") >= 1):
