@@ -27,11 +27,13 @@ A degenerate optimum (R = 0) exits 0 with "degenerate": true and its message.
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import math
 from pathlib import Path
 
 import numpy as np
+import scipy.sparse as sp
 
 from testbed.errors import EXIT_CHECK_FAILED, EXIT_OK, BadInput, Problem
 from testbed.intent.constants import LAMBDA, R_MAX
@@ -127,8 +129,6 @@ def load(path: Path) -> tuple[MDP, np.ndarray, float, float]:
 
 def _transitions(raw, source: str) -> list:
     """The A matrices P_a from `transitions` (dense rows, {"to", "p"} rows, or both)."""
-    import scipy.sparse as sp
-
     if not (isinstance(raw, list) and raw and all(isinstance(rows, list) for rows in raw)):
         raise BadInput(source, Problem("transitions", "A lists of S rows (an A x S x S array)",
                                        type(raw).__name__ if not isinstance(raw, list) else "other values"))
@@ -162,10 +162,6 @@ def _transitions(raw, source: str) -> list:
 def _sparse_rows_fast(rows: list, n_states: int):
     """One action's matrix when every row is a well-formed {"to", "p"} object, checked in bulk
     (about ten times faster than row by row on 400 x 40 entries); None otherwise."""
-    import itertools
-
-    import scipy.sparse as sp
-
     if not all(type(row) is dict and len(row) == 2 and "to" in row and "p" in row for row in rows):
         return None
     to, p = [row["to"] for row in rows], [row["p"] for row in rows]

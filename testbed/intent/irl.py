@@ -216,13 +216,15 @@ def _scalable_matrices(mdp: MDP, pairs: CompetingPairs, l1_penalty: float, r_max
 
 
 def solve_scalable(mdp: MDP, policy: np.ndarray, l1_penalty: float = LAMBDA, r_max: float = R_MAX,
-                   method: str = DEFAULT_METHOD, source: str = "IRL problem") -> LpSolution:
-    """Eq. 4 with V as a variable: (I - gamma P_a*) V = R, sparse, no inverse."""
+                   method: str = DEFAULT_METHOD, source: str = "IRL problem",
+                   pairs: CompetingPairs | None = None) -> LpSolution:
+    """Eq. 4 with V as a variable: (I - gamma P_a*) V = R, sparse, no inverse. `pairs`:
+    competing_pairs(mdp, policy) where the caller has them."""
     if method not in METHODS:
         raise BadInput(source, Problem("method", f"one of {', '.join(METHODS)}", method))
     t0 = time.perf_counter()
     n = mdp.n_states
-    pairs = competing_pairs(mdp, policy)
+    pairs = pairs or competing_pairs(mdp, policy)
     k = len(pairs.competing)
     if k == 0:
         return LpSolution(np.zeros(n), 0.0, "scalable", method, time.perf_counter() - t0)
@@ -304,7 +306,8 @@ def _scalable_cvxpy(mdp, pairs, l1_penalty, r_max, source, t0) -> LpSolution:
                       "cvxpy/HIGHS", time.perf_counter() - t0)
 
 
-def critical_lambda(mdp: MDP, policy, method: str | None = None, source: str = "IRL problem") -> float:
+def critical_lambda(mdp: MDP, policy, method: str | None = None, source: str = "IRL problem",
+                    pairs: CompetingPairs | None = None) -> float:
     """The smallest lambda at which R = 0 is optimal: max sum_s t_s over ||R||_1 <= 1.
 
     Eq. 4's margin term is concave and positively homogeneous in R, so R = 0 is optimal iff
@@ -316,7 +319,7 @@ def critical_lambda(mdp: MDP, policy, method: str | None = None, source: str = "
     if method is None:
         method = "piqp" if mdp.n_states <= PIQP_MAX_STATES else "clarabel"
     policy = mdp.check_policy(policy, source=source)
-    pairs = competing_pairs(mdp, policy)
+    pairs = pairs or competing_pairs(mdp, policy)
     n, k = mdp.n_states, len(pairs.competing)
     if k == 0:
         return 0.0
@@ -432,6 +435,7 @@ def fit(mdp: MDP, policy, *, l1_penalty: float = LAMBDA, r_max: float = R_MAX,
     _check_parameters(l1_penalty, r_max, formulation, source)
     policy = mdp.check_policy(policy, source=source)
     l1_penalty, r_max = float(l1_penalty), float(r_max)
+    pairs = competing_pairs(mdp, policy)
     lp = None
     if formulation == "dense":
         lp = solve_dense(mdp, policy, l1_penalty, r_max, source=source)
@@ -441,18 +445,19 @@ def fit(mdp: MDP, policy, *, l1_penalty: float = LAMBDA, r_max: float = R_MAX,
                             f"none: lambda above the critical lambda {known_critical_lambda:.6g}", 0.0)
     elif l1_penalty > 0.0:
         t0 = time.perf_counter()
-        bound = dual_bound(competing_pairs(mdp, policy), mdp.gamma, target=l1_penalty)
+        bound = dual_bound(pairs, mdp.gamma, target=l1_penalty)
         if bound.proves_zero_reward(l1_penalty):
             lp = LpSolution(np.zeros(mdp.n_states), 0.0, "scalable",
                             f"none: a dual certificate bounds the critical lambda by {bound.bound:.4g}",
                             time.perf_counter() - t0)
     if lp is None:
-        lp = solve_scalable(mdp, policy, l1_penalty, r_max, method=method, source=source)
-    return analyse(mdp, policy, lp, l1_penalty, r_max, source, known_critical_lambda)
+        lp = solve_scalable(mdp, policy, l1_penalty, r_max, method=method, source=source, pairs=pairs)
+    return analyse(mdp, policy, lp, l1_penalty, r_max, source, known_critical_lambda, pairs)
 
 
 def analyse(mdp: MDP, policy: np.ndarray, lp: LpSolution, l1_penalty: float, r_max: float,
-            source: str = "IRL problem", known_critical_lambda: float | None = None) -> IrlResult:
+            source: str = "IRL problem", known_critical_lambda: float | None = None,
+            pairs: CompetingPairs | None = None) -> IrlResult:
     """Everything `IrlResult` reports, recomputed from the LP's reward (and, if it came out
     degenerate, the critical lambda: `known_critical_lambda`, else its LP)."""
     reward = np.clip(lp.reward, -r_max, r_max)
@@ -460,7 +465,7 @@ def analyse(mdp: MDP, policy: np.ndarray, lp: LpSolution, l1_penalty: float, r_m
     if degenerate:
         reward = np.zeros_like(reward)
     reward = reward + 0.0  # no -0.0
-    pairs = competing_pairs(mdp, policy)
+    pairs = pairs or competing_pairs(mdp, policy)
     values, margins = margins_of(mdp, policy, reward, pairs)
     competing = pairs.competing
     objective = float(np.sum(margins[competing]) - l1_penalty * np.sum(np.abs(reward)))
@@ -477,7 +482,7 @@ def analyse(mdp: MDP, policy: np.ndarray, lp: LpSolution, l1_penalty: float, r_m
         elif known_critical_lambda is not None:
             lam_c = float(known_critical_lambda)
         else:
-            lam_c = critical_lambda(mdp, policy, source=source)
+            lam_c = critical_lambda(mdp, policy, source=source, pairs=pairs)
         if len(competing) == 0:
             message = ("degenerate: R = 0, no state has a second available action, so no reward can "
                        "prefer the demonstrated policy; every action is optimal and the policy says nothing")

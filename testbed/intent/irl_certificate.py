@@ -18,7 +18,7 @@ the same set: lambda_c <= ||D'y||_inf.
 
 `dual_bound` looks for such a y by exponentiated gradient on the product of per-state
 simplices, minimising a soft maximum of |D'y| (D is never formed: D'y is one solve with
-(I - gamma P_a*)', D g one with (I - gamma P_a*)). It is a screen, not a solver: it proves
+(I - gamma P_a*)', D g one with (I - gamma P_a*), both through mdp.PolicySystem). It is a screen, not a solver: it proves
 degeneracy when lambda is clearly above lambda_c (then the fit needs no LP, only the
 critical lambda's), and when it cannot, the LP decides as before. Deterministic: no draws.
 """
@@ -34,7 +34,7 @@ from testbed.intent.mdp import PolicySystem
 
 MAX_ITERATIONS = 60
 """Exponentiated-gradient steps at most (a 400-state MDP with 40 successors per pair proves
-lambda = 0.65 > lambda_c = 0.31 in about 10; each step is two sparse solves)."""
+lambda = 0.65 > lambda_c = 0.31 in 12; each step is two solves of eq. 1's system)."""
 
 STALL_ITERATIONS = 12
 """Stop when the bound has not dropped by STALL_FRACTION within this many steps."""

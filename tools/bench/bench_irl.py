@@ -3,6 +3,7 @@
     .venv/bin/python tools/bench/bench_irl.py [--sizes 16,100,400,1000] [--actions 5]
         [--successors 4] [--dense-max 1000] [--methods clarabel,piqp,highs-ipm,cvxpy] [--seed 0]
         [--cli-states 400] [--cli-successors 40] [--cli-repeats 3]
+        [--crit-sizes 400x40,600x4,800x4,1000x4] [--crit-repeats 3]
 
 On seeded random sparse MDPs (`testbed.intent.random_mdp`: each (s, a) reaches `successors`
 states with Dirichlet(1) probabilities, every action available) with a planted demonstrated
@@ -27,7 +28,12 @@ each row's successors, {"to": [...], "p": [...]}), the default scalable LP again
 best and the median), the ratios of the medians and of the bests, and both objectives. At
 lambda = 0.65 this MDP is degenerate (its critical lambda is 0.31): the scalable path proves
 that by a dual certificate and solves only the critical lambda's LP; the dense one solves eq.
-4 in cvxpy, then the same critical-lambda LP. Prints one JSON object.
+4 in cvxpy, then the same critical-lambda LP. `stages`: that fit's stages timed one by one in
+a fresh process.
+
+`critical_lambda`: on --crit-sizes MDPs (STATESxSUCCESSORS), the critical lambda's LP by PIQP
+and by Clarabel side by side (the default is PIQP up to irl.PIQP_MAX_STATES states), and the
+dual certificate's bound (irl_certificate.py) over the exact value. Prints one JSON object.
 """
 
 from __future__ import annotations
@@ -44,6 +50,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
 from testbed.intent import irl
 from testbed.intent.constants import GAMMA, LAMBDA, R_MAX
+from testbed.intent.irl_certificate import dual_bound
 from testbed.intent.mdp import is_optimal, reward_from_states
 from testbed.intent.random_mdp import planted_policy, random_sparse_mdp
 from testbed.machine import describe_machine
@@ -122,6 +129,7 @@ def cli_fit(args) -> dict:
                 out[name] = {"lp_seconds": round(res["seconds"], 3), "solver": res["solver"],
                              "objective": res["objective"], "degenerate": res["degenerate"],
                              "critical_lambda": res["critical_lambda"]}
+        out["stages"] = fit_stages(path)
     for name, _ in variants:
         w = sorted(walls[name])
         out[name] |= {"wall_seconds": [round(x, 2) for x in walls[name]], "best": round(w[0], 2),
@@ -129,6 +137,60 @@ def cli_fit(args) -> dict:
     out["dense_over_scalable_median"] = round(out["dense"]["median"] / out["scalable"]["median"], 2)
     out["dense_over_scalable_best"] = round(out["dense"]["best"] / out["scalable"]["best"], 2)
     return out
+
+
+_STAGES = """
+import json, sys, time
+t = [time.perf_counter()]
+from pathlib import Path
+from testbed.cli import irl as cli
+from testbed.intent import irl
+from testbed.intent.irl_certificate import dual_bound
+t.append(time.perf_counter())
+mdp, policy, r_max, l1 = cli.load(Path(sys.argv[1]))
+t.append(time.perf_counter())
+bound = dual_bound(irl.competing_pairs(mdp, policy), mdp.gamma, target=l1)
+t.append(time.perf_counter())
+lam_c = irl.critical_lambda(mdp, policy)
+t.append(time.perf_counter())
+lp = irl.LpSolution(__import__("numpy").zeros(mdp.n_states), 0.0, "scalable", "none", 0.0)
+json.dumps(irl.analyse(mdp, policy, lp, l1, r_max, known_critical_lambda=lam_c).to_dict(mdp))
+t.append(time.perf_counter())
+names = ("imports", "reading the file", "certificate", "critical lambda LP", "report")
+print(json.dumps({n: round(b - a, 3) for n, a, b in zip(names, t, t[1:])} | {"certificate_steps": bound.iterations}))
+"""
+
+
+def fit_stages(path: Path) -> dict:
+    """The degenerate fit's stages, timed one by one in a fresh process (as `irl fit` runs them)."""
+    done = subprocess.run([sys.executable, "-c", _STAGES, str(path)], capture_output=True, text=True)
+    if done.returncode != 0:
+        raise SystemExit(f"the stages of irl fit exited {done.returncode}: {done.stderr[-2000:]}")
+    return json.loads(done.stdout)
+
+
+def critical_lambda_solvers(args) -> list[dict]:
+    """The critical lambda's LP by PIQP and by Clarabel, side by side (best of --crit-repeats,
+    alternately), and the dual certificate's bound beside the exact value, per MDP."""
+    rows = []
+    for spec in args.crit_sizes.split(","):
+        n, successors = map(int, spec.split("x"))
+        mdp = random_sparse_mdp(n, args.actions, successors=successors, gamma=GAMMA, seed=args.seed + n)
+        policy, _ = planted_policy(mdp, seed=args.seed + n + 1)
+        times: dict[str, list[float]] = {"piqp": [], "clarabel": []}
+        values = {}
+        for _ in range(args.crit_repeats):
+            for method in times:
+                t = time.perf_counter()
+                values[method] = irl.critical_lambda(mdp, policy, method=method)
+                times[method].append(time.perf_counter() - t)
+        bound = dual_bound(irl.competing_pairs(mdp, policy), mdp.gamma)
+        rows.append({"states": n, "successors": successors,
+                     "piqp_seconds": round(min(times["piqp"]), 3), "clarabel_seconds": round(min(times["clarabel"]), 3),
+                     "default": "piqp" if n <= irl.PIQP_MAX_STATES else "clarabel",
+                     "critical_lambda": values["clarabel"], "value_difference": abs(values["piqp"] - values["clarabel"]),
+                     "certificate_bound": round(bound.bound, 4), "bound_over_critical": round(bound.bound / values["clarabel"], 2)})
+    return rows
 
 
 def main() -> None:
@@ -141,6 +203,9 @@ def main() -> None:
     parser.add_argument("--cli-states", type=int, default=400)
     parser.add_argument("--cli-successors", type=int, default=40)
     parser.add_argument("--cli-repeats", type=int, default=3, help="fresh processes of each, alternately")
+    parser.add_argument("--crit-sizes", default="400x40,600x4,800x4,1000x4",
+                        help="STATESxSUCCESSORS MDPs for the critical lambda's solvers (empty: skip)")
+    parser.add_argument("--crit-repeats", type=int, default=3)
     parser.add_argument("--methods", default="clarabel,piqp,highs-ipm,cvxpy",
                         help="scalable solvers, from " + ", ".join(irl.METHODS))
     parser.add_argument("--repeats", type=int, default=1)
@@ -157,6 +222,7 @@ def main() -> None:
         "lambda": LAMBDA, "r_max": R_MAX, "gamma": GAMMA, "successors": args.successors, "seed": args.seed,
         "sizes": sizes,
         "cli": cli_fit(args) if args.cli_states else None,
+        "critical_lambda": critical_lambda_solvers(args) if args.crit_sizes else None,
         "total_seconds": round(time.perf_counter() - t0, 1),
         "machine": describe_machine(),
     }
