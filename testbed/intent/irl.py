@@ -71,10 +71,10 @@ PIQP_MAX_STATES = 500
 """The critical lambda's LP (whatever solved the fit: its optimal value is unique) goes to
 PIQP up to this many states and to Clarabel above. PIQP (a proximal interior point method,
 bounds native, a KKT system of the variables and equalities only) is the faster on small
-dense problems, Clarabel's supernodal factorisation on large sparse ones. Best of 2 to 5 side
-by side on this 2-core machine, random MDPs with 5 actions (states x successors per pair):
-400 x 40, PIQP 0.60 s, Clarabel 1.06 s; 600 x 4, 0.73 s and 0.71 s; 800 x 4, 2.24 s and
-1.04 s; 1000 x 4, 3.45 s and 1.55 s."""
+dense problems, Clarabel's supernodal factorisation on large sparse ones. bench_irl.py's
+`critical_lambda` rows (fresh clone, 2 cores, best of 3 side by side; random MDPs with 5
+actions, states x successors per pair): 400 x 40, PIQP 0.53 s, Clarabel 0.95 s; 600 x 4,
+0.66 s and 0.60 s; 800 x 4, 1.72 s and 1.06 s; 1000 x 4, 3.22 s and 1.41 s."""
 PIQP_TOLERANCE = 1e-10  # residuals and duality gap (checked: PIQP's default leaves a 6e-9 gap)
 CLARABEL_TOLERANCE = 1e-10  # duality gap and feasibility (Clarabel's default 1e-8 leaves a 1e-9 lambda of 0)
 
