@@ -168,13 +168,14 @@ def _fail(source: str, formulation: str, status: str) -> BadInput:
 
 
 def solve_dense(mdp: MDP, policy: np.ndarray, l1_penalty: float = LAMBDA, r_max: float = R_MAX,
-                solver: str = "HIGHS", source: str = "IRL problem") -> LpSolution:
+                solver: str = "HIGHS", source: str = "IRL problem",
+                pairs: CompetingPairs | None = None) -> LpSolution:
     """Eq. 4 as written: the explicit inverse and R as the only variable (plus t), in cvxpy."""
     import cvxpy as cp
 
     t0 = time.perf_counter()
     n = mdp.n_states
-    pairs = competing_pairs(mdp, policy)
+    pairs = pairs or competing_pairs(mdp, policy)
     k = len(pairs.competing)
     if k == 0:
         return LpSolution(np.zeros(n), 0.0, "dense", f"cvxpy/{solver}", time.perf_counter() - t0)
@@ -436,23 +437,30 @@ def fit(mdp: MDP, policy, *, l1_penalty: float = LAMBDA, r_max: float = R_MAX,
     policy = mdp.check_policy(policy, source=source)
     l1_penalty, r_max = float(l1_penalty), float(r_max)
     pairs = competing_pairs(mdp, policy)
-    lp = None
     if formulation == "dense":
-        lp = solve_dense(mdp, policy, l1_penalty, r_max, source=source)
-    elif known_critical_lambda is not None:
-        if l1_penalty > known_critical_lambda * (1.0 + SAFETY):
-            lp = LpSolution(np.zeros(mdp.n_states), 0.0, "scalable",
-                            f"none: lambda above the critical lambda {known_critical_lambda:.6g}", 0.0)
-    elif l1_penalty > 0.0:
+        lp = solve_dense(mdp, policy, l1_penalty, r_max, source=source, pairs=pairs)
+    else:
         t0 = time.perf_counter()
-        bound = dual_bound(pairs, mdp.gamma, target=l1_penalty)
-        if bound.proves_zero_reward(l1_penalty):
-            lp = LpSolution(np.zeros(mdp.n_states), 0.0, "scalable",
-                            f"none: a dual certificate bounds the critical lambda by {bound.bound:.4g}",
-                            time.perf_counter() - t0)
-    if lp is None:
-        lp = solve_scalable(mdp, policy, l1_penalty, r_max, method=method, source=source, pairs=pairs)
+        proof = _zero_reward_proof(mdp, pairs, l1_penalty, known_critical_lambda)
+        lp = (LpSolution(np.zeros(mdp.n_states), 0.0, "scalable", f"none: {proof}", time.perf_counter() - t0)
+              if proof else solve_scalable(mdp, policy, l1_penalty, r_max, method=method, source=source, pairs=pairs))
     return analyse(mdp, policy, lp, l1_penalty, r_max, source, known_critical_lambda, pairs)
+
+
+def _zero_reward_proof(mdp: MDP, pairs: CompetingPairs, l1_penalty: float,
+                       known_critical_lambda: float | None) -> str | None:
+    """Why R = 0 is eq. 4's unique optimum without solving it, or None: lambda above a known
+    critical lambda, or a dual certificate (irl_certificate) bounding it below lambda."""
+    if known_critical_lambda is not None:
+        if l1_penalty > known_critical_lambda * (1.0 + SAFETY):
+            return f"lambda above the critical lambda {known_critical_lambda:.6g}"
+        return None
+    if l1_penalty <= 0.0:
+        return None
+    bound = dual_bound(pairs, mdp.gamma, target=l1_penalty)
+    if bound.proves_zero_reward(l1_penalty):
+        return f"a dual certificate bounds the critical lambda by {bound.bound:.4g}"
+    return None
 
 
 def analyse(mdp: MDP, policy: np.ndarray, lp: LpSolution, l1_penalty: float, r_max: float,

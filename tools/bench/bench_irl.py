@@ -129,7 +129,10 @@ def cli_fit(args) -> dict:
                 out[name] = {"lp_seconds": round(res["seconds"], 3), "solver": res["solver"],
                              "objective": res["objective"], "degenerate": res["degenerate"],
                              "critical_lambda": res["critical_lambda"]}
-        out["stages"] = fit_stages(path)
+        dense_path = Path(tmp) / "mdp_dense.json"
+        dense_path.write_text(json.dumps({"gamma": mdp.gamma, "policy": [int(a) for a in policy],
+                                          "transitions": [m.toarray().tolist() for m in mdp.transitions]}))
+        out["stages"] = fit_stages(path, dense_path)
     for name, _ in variants:
         w = sorted(walls[name])
         out[name] |= {"wall_seconds": [round(x, 2) for x in walls[name]], "best": round(w[0], 2),
@@ -149,21 +152,32 @@ from testbed.intent.irl_certificate import dual_bound
 t.append(time.perf_counter())
 mdp, policy, r_max, l1 = cli.load(Path(sys.argv[1]))
 t.append(time.perf_counter())
-bound = dual_bound(irl.competing_pairs(mdp, policy), mdp.gamma, target=l1)
+pairs = irl.competing_pairs(mdp, policy)
+bound = dual_bound(pairs, mdp.gamma, target=l1)
 t.append(time.perf_counter())
-lam_c = irl.critical_lambda(mdp, policy)
+lam_c = irl.critical_lambda(mdp, policy, pairs=pairs)
 t.append(time.perf_counter())
 lp = irl.LpSolution(__import__("numpy").zeros(mdp.n_states), 0.0, "scalable", "none", 0.0)
-json.dumps(irl.analyse(mdp, policy, lp, l1, r_max, known_critical_lambda=lam_c).to_dict(mdp))
+json.dumps(irl.analyse(mdp, policy, lp, l1, r_max, known_critical_lambda=lam_c, pairs=pairs).to_dict(mdp))
 t.append(time.perf_counter())
 names = ("imports", "reading the file", "certificate", "critical lambda LP", "report")
-print(json.dumps({n: round(b - a, 3) for n, a, b in zip(names, t, t[1:])} | {"certificate_steps": bound.iterations}))
+out = {n: round(b - a, 3) for n, a, b in zip(names, t, t[1:])} | {"certificate_steps": bound.iterations}
+# beside them, what the fit avoids: the same MDP as A x S x S lists, and scipy.sparse.linalg
+t0 = time.perf_counter()
+cli.load(Path(sys.argv[2]))
+out["reading the A x S x S file (not used)"] = round(time.perf_counter() - t0, 3)
+assert "scipy.sparse.linalg" not in sys.modules
+t0 = time.perf_counter()
+import scipy.sparse.linalg
+out["import scipy.sparse.linalg (not used)"] = round(time.perf_counter() - t0, 3)
+print(json.dumps(out))
 """
 
 
-def fit_stages(path: Path) -> dict:
-    """The degenerate fit's stages, timed one by one in a fresh process (as `irl fit` runs them)."""
-    done = subprocess.run([sys.executable, "-c", _STAGES, str(path)], capture_output=True, text=True)
+def fit_stages(path: Path, dense_path: Path) -> dict:
+    """The degenerate fit's stages, timed one by one in a fresh process (as `irl fit` runs them),
+    and what it no longer pays: reading the dense file, importing scipy.sparse.linalg."""
+    done = subprocess.run([sys.executable, "-c", _STAGES, str(path), str(dense_path)], capture_output=True, text=True)
     if done.returncode != 0:
         raise SystemExit(f"the stages of irl fit exited {done.returncode}: {done.stderr[-2000:]}")
     return json.loads(done.stdout)
