@@ -13,7 +13,6 @@ import pytest
 
 from testbed.errors import BadInput
 from testbed.hbkn.constants import BEHAVIOURS
-from testbed.hbkn.dtw import dtaidistance_available
 from testbed.hbkn.features import FEATURE_DIMS, features, to_body_frame
 from testbed.hbkn.segment import PauseSegmenter, find_segments
 from testbed.hbkn.templates import (
@@ -101,7 +100,6 @@ def test_recognition_of_the_eight_behaviours_is_at_least_98_percent(human_set, r
     assert accuracy >= 0.98, f"accuracy {accuracy:.3f}\n{confusion}"
 
 
-@pytest.mark.skipif(not dtaidistance_available(), reason="dtaidistance C extension not available")
 def test_both_dtw_backends_recognise_alike(human_set):
     theirs = BehaviourRecognizer(backend="dtaidistance")
     # the same learned choice (both backends' searches agree: tests/test_hbkn_selection.py)

@@ -19,7 +19,25 @@ from testbed.hbkn.dtw import (
 from testbed.hbkn.recognizer import DTWRecognizer, Template
 from testbed.hbkn.segment import SegmentParams, find_segments
 
-needs_dtaidistance = pytest.mark.skipif(not dtaidistance_available(), reason="dtaidistance C extension not available")
+
+def test_dtaidistance_c_extension_loads():
+    """dtaidistance is a required dependency (pyproject.toml) and its C extension is the fast
+    backend that `auto` picks; the tests below compare against it rather than skip. (Without
+    the compiled module, `import dtaidistance` still works and binds `dtaidistance.dtw_cc` to
+    None: only importing the submodule itself tells.)"""
+    import importlib
+
+    how = ("dtaidistance's C extension (dtaidistance.dtw_cc) does not load: reinstall it from a wheel, "
+           "`.venv/bin/pip install --force-reinstall --no-deps --only-binary dtaidistance 'dtaidistance>=2.3'`, "
+           "or build it with a C compiler, `.venv/bin/pip install -vvv --force-reinstall --no-deps --no-binary "
+           "dtaidistance dtaidistance` (`python -c 'from dtaidistance import dtw; dtw.try_import_c(verbose=True)'` "
+           "says what is missing)")
+    try:
+        dtw_cc = importlib.import_module("dtaidistance.dtw_cc")
+    except ImportError as err:
+        pytest.fail(f"{how}: {err}")
+    assert hasattr(dtw_cc, "distance_ndim"), how
+    assert dtaidistance_available(), how
 
 
 def test_dtw_by_hand():
@@ -39,7 +57,6 @@ def test_dtw_properties():
     assert dtw_distance_numpy(a, stretched) == 0.0
 
 
-@needs_dtaidistance
 def test_numpy_dtw_agrees_with_dtaidistance():
     rng = np.random.default_rng(2)
     for _ in range(60):
@@ -51,7 +68,6 @@ def test_numpy_dtw_agrees_with_dtaidistance():
         assert abs(ours - theirs) <= 1e-9 * max(1.0, theirs)
 
 
-@needs_dtaidistance
 def test_batched_numpy_dtw_agrees_with_dtaidistance_for_ragged_templates():
     rng = np.random.default_rng(3)
     query = rng.normal(size=(100, 3))
@@ -78,7 +94,7 @@ def test_fill_dropouts():
         fill_dropouts(np.full((3, 2), np.nan))
 
 
-@pytest.mark.parametrize("backend", ["numpy", pytest.param("dtaidistance", marks=needs_dtaidistance)])
+@pytest.mark.parametrize("backend", ["numpy", "dtaidistance"])
 def test_recognises_time_warped_noisy_behaviours(backend):
     rng = np.random.default_rng(5)
     xs, ys = synthetic.dataset(rng, per_label=1)  # one template per behaviour
@@ -89,7 +105,6 @@ def test_recognises_time_warped_noisy_behaviours(backend):
     assert accuracy >= 0.95, list(zip(truth, predicted))
 
 
-@needs_dtaidistance
 def test_backends_recognise_identically():
     rng = np.random.default_rng(7)
     xs, ys = synthetic.dataset(rng, per_label=2)

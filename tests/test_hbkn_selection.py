@@ -10,14 +10,13 @@ import pytest
 from testbed.errors import BadInput
 from testbed.hbkn import synthetic
 from testbed.hbkn.constants import DTW_WINDOW_PERCENTS
-from testbed.hbkn.dtw import band_radius, dtaidistance_available, dtw_distance, dtw_distance_numpy, parse_window
+from testbed.hbkn.dtw import band_radius, dtw_distance, dtw_distance_numpy, parse_window
 from testbed.hbkn.lower_bound import envelope, envelopes, lb_keogh
 from testbed.hbkn.normalisation import NORMALISATIONS, parse_normalisation, prepare, zscore
 from testbed.hbkn.recognizer import DTWRecognizer, Template
 from testbed.hbkn.selection import NearestNeighbours, SearchCost, select
 
-needs_dtaidistance = pytest.mark.skipif(not dtaidistance_available(), reason="dtaidistance C extension not available")
-BACKEND = "dtaidistance" if dtaidistance_available() else "numpy"
+BACKEND = "dtaidistance"  # a required dependency: without its C extension these tests fail (tests/test_hbkn_dtw.py)
 
 
 def _recognizer(xs, ys, **kwargs) -> DTWRecognizer:
@@ -139,7 +138,6 @@ def _brute_force_neighbours(series, radius):
     return np.argmin(d, axis=1)
 
 
-@needs_dtaidistance
 @pytest.mark.parametrize("ragged,prune_below", [(False, 1.0), (False, 0.0), (False, None), (True, None)])
 def test_the_search_finds_the_brute_force_neighbours(monkeypatch, ragged, prune_below):
     """Pruned (always: 1.0), one C distance matrix per band (never: 0.0), or as it decides."""
@@ -164,7 +162,6 @@ def test_the_search_finds_the_brute_force_neighbours(monkeypatch, ragged, prune_
         assert cost.computed == cost.brute_force and cost.pruned == 0
 
 
-@needs_dtaidistance
 def test_both_backends_select_alike():
     xs, ys = synthetic.phase_classes(np.random.default_rng(91), per_label=4, length=40)
     fast = select(xs, ys, backend="dtaidistance")
@@ -194,7 +191,6 @@ def test_a_band_of_radius_zero_is_the_euclidean_distance_and_a_wide_band_unconst
     assert all(x >= y - 1e-12 for x, y in zip(widths, widths[1:]))  # a wider band never costs more
 
 
-@needs_dtaidistance
 def test_banded_numpy_dtw_agrees_with_dtaidistance():
     rng = np.random.default_rng(102)
     for _ in range(60):

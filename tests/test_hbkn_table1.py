@@ -27,9 +27,12 @@ from testbed.hbkn.reading import (
     parse_action,
     parse_sequence,
 )
+from testbed.paths import PROJECT_ROOT
 
 TABLE_PATH = Path(testbed.hbkn.__file__).with_name("table1.json")
-SHARED_TABLE = Path("/work/shared/papers/hbkn-table1.json")
+# The transcription shared beside the project (`../shared/papers/`), the one the expected numbers
+# were checked against; the packaged copy must not drift from it.
+SHARED_TABLE = PROJECT_ROOT.parent / "shared" / "papers" / "hbkn-table1.json"
 TABLE = json.loads(TABLE_PATH.read_text())
 
 AB_ROWS = [(part, row) for part in ("a_ball", "b_toy_car") for row in TABLE[part]]
@@ -65,8 +68,8 @@ def fmt(values) -> str:
 
 def test_table_is_in_utility_order_and_matches_the_shared_transcription():
     assert TABLE["utility_order"] == list(BEHAVIOURS)
-    if SHARED_TABLE.exists():
-        assert json.loads(SHARED_TABLE.read_text()) == TABLE
+    assert SHARED_TABLE.is_file(), f"the shared transcription of Table 1 is missing: expected {SHARED_TABLE}"
+    assert json.loads(SHARED_TABLE.read_text()) == TABLE, f"{TABLE_PATH} differs from the shared transcription {SHARED_TABLE}"
 
 
 # ------------------------------------------------------------------------------------------

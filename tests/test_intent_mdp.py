@@ -173,11 +173,15 @@ def test_planted_policies_are_seeded():
 
 
 def test_the_intent_package_imports_neither_pybullet_nor_viser():
+    import json
     import subprocess
     import sys
 
-    code = ("import sys, pkgutil, importlib, testbed.intent as p\n"
-            "[importlib.import_module('testbed.intent.' + m.name) for m in pkgutil.iter_modules(p.__path__)]\n"
-            "print(sorted(m for m in ('pybullet', 'viser') if m in sys.modules))")
+    code = ("import json, sys, pkgutil, importlib, testbed.intent as p\n"
+            "names = [m.name for m in pkgutil.iter_modules(p.__path__)]\n"
+            "[importlib.import_module('testbed.intent.' + name) for name in names]\n"
+            "print(json.dumps([names, sorted(m for m in ('pybullet', 'viser') if m in sys.modules)]))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=120)
-    assert out.stdout.strip() == "[]"
+    imported, loaded = json.loads(out.stdout.strip().splitlines()[-1])
+    assert {"mdp", "irl", "episodes", "state_tracker", "suggest", "task_model"} <= set(imported), imported
+    assert loaded == []

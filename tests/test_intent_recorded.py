@@ -38,9 +38,13 @@ def test_recordings_give_back_the_performed_episodes(task, demonstration):
 
 
 def test_every_shipped_demonstration_is_recorded():
-    for model in (coffee(), stacking(), model_of(load_task("table_setting"))):
+    named = set()
+    for task, model in (("coffee_making", coffee()), ("cube_stacking", stacking()),
+                        ("table_setting", model_of(load_task("table_setting")))):
         for name in model.demonstrations:
+            named.add((task, name))
             assert model.data_path(name).is_file(), name
+    assert set(RECORDED) <= named, named  # the models name the demonstrations scored above
 
 
 def test_a_damaged_recording_names_the_file_and_line(tmp_path):

@@ -33,9 +33,19 @@ def perception():
     return PerceptionAgent()
 
 
+# Every intention scenario that ships (the parametrized test below runs each one): a glob that
+# found fewer would silently run fewer.
+SHIPPED = {"coffee_making": {"stop_early", "task3", "water_before_coffee"},
+           "cube_stacking": {"fig10", "robot_assist", "two_wrong_in_a_row", "wrong_first_cube"},
+           "table_setting": {"as_laid", "bowl_first", "cup_before_bowl", "cup_first"}}
+
+
 def test_the_wrong_sequences_asked_for_are_shipped():
     names = {p.stem for p in INTENT_SCENARIOS}
     assert {"fig10", "wrong_first_cube", "two_wrong_in_a_row", "water_before_coffee", "stop_early"} <= names
+    found = {(p.parent.parent.name, p.stem) for p in INTENT_SCENARIOS}
+    missing = {(task, name) for task, names in SHIPPED.items() for name in names} - found
+    assert not missing, f"shipped scenarios the glob did not find: {sorted(missing)}"
 
 
 @pytest.mark.parametrize("path", INTENT_SCENARIOS, ids=lambda p: f"{p.parent.parent.name}/{p.stem}")

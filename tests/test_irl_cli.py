@@ -61,7 +61,9 @@ def test_dense_formulation_same_objective(tmp_path, capsys):
     path = str(write(tmp_path, mdp_document()))
     _, scalable = run_json(capsys, "irl", "fit", path, "--json")
     _, dense = run_json(capsys, "irl", "fit", path, "--json", "--formulation", "dense")
+    assert (scalable["formulation"], dense["formulation"]) == ("scalable", "dense")  # each LP was the one asked for
     assert dense["objective"] == pytest.approx(scalable["objective"], abs=1e-6)
+    assert dense["policy"] == scalable["policy"] and dense["degenerate"] is scalable["degenerate"] is False
 
 
 def test_dense_json_is_one_object_even_with_highs_banner(tmp_path):

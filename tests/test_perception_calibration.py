@@ -65,8 +65,20 @@ def test_the_overhead_frames_direction_orients_a_close_up_without_forearm():
 
 
 def test_fig5_before_after_pair():
-    pair = before_after(np.zeros((240, 240, 3), np.uint8), _hand_blob(60), MPP)
-    assert pair.ndim == 3 and pair.shape[1] > 240 + SIZE
+    """Fig. 5 as one image: the mask as found, with the hand's axis drawn on it (left), and the
+    calibrated 50 x 50 crop enlarged four times (right)."""
+    mask = _hand_blob(60)
+    crop, _ = calibrate(mask, MPP)
+    pair = before_after(np.zeros((240, 240, 3), np.uint8), mask, MPP)
+    side = 4 * SIZE
+    assert pair.shape == (240, 240 + 8 + side, 3)
+    before, after = pair[:, :240], pair[(240 - side) // 2:(240 - side) // 2 + side, 248:]
+    white = (before == 255).all(axis=2)
+    arrow = (before[:, :, 0] == 255) & (before[:, :, 1] == 64) & (before[:, :, 2] == 64)
+    assert arrow.sum() > 20  # the axis, from the centre to the fingertips, drawn over the hand
+    assert np.array_equal(white | arrow, mask)  # the mask as found
+    assert np.array_equal(after[::4, ::4, 0], (crop * 255).astype(np.uint8))  # the calibrated hand
+    assert np.array_equal(after[:, :, 0], after[:, :, 2])  # grey
 
 
 def test_an_empty_mask_is_a_clear_error():

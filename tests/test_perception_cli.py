@@ -8,6 +8,7 @@ import subprocess
 import sys
 
 import numpy as np
+import pytest
 
 from testbed.perception.gesture_cnn import GESTURES
 
@@ -16,14 +17,31 @@ def _testbed(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "testbed.cli", *args], capture_output=True, text=True)
 
 
+# Both shipped networks classify all 12 frames of seed 7 right (measured: accuracy 1.0 and
+# baseline_accuracy 1.0, confusion diagonal 3/2/1/3/3; held-out accuracy at training 0.978/0.98).
+# The floor allows two misses in twelve; a constant answer scores the majority share, 3/12 here.
+EVAL_FLOOR = 10 / 12
+
+
 def test_eval_reports_both_networks_on_fresh_frames():
     result = _testbed("gestures", "eval", "--n", "12", "--seed", "7", "--workers", "1", "--json")
     assert result.returncode == 0, result.stderr
     doc = json.loads(result.stdout)
     assert {"accuracy", "baseline_accuracy", "per_class", "confusion", "n", "seed"} <= set(doc)
     assert doc["n"] == 12 and doc["seed"] == 7
-    assert 0.0 <= doc["accuracy"] <= 1.0 and set(doc["per_class"]) == set(GESTURES)
-    assert np.array(doc["confusion"]).sum() + doc["missing"] == 12
+    assert set(doc["per_class"]) == set(GESTURES)
+    for key in ("confusion", "baseline_confusion"):
+        confusion = np.array(doc[key])
+        assert confusion.shape == (len(GESTURES), len(GESTURES))
+        assert confusion.sum() + doc["missing"] == 12
+    # What always answering the commonest true gesture (rows: true gesture) would score.
+    true_counts = np.array(doc["confusion"]).sum(axis=1)
+    majority_share = true_counts.max() / 12
+    assert EVAL_FLOOR > max(majority_share, 1 / len(GESTURES)) + 0.25, f"frames nearly all one gesture: {true_counts}"
+    for key, confusion_key in (("accuracy", "confusion"), ("baseline_accuracy", "baseline_confusion")):
+        assert doc[key] == pytest.approx(np.trace(doc[confusion_key]) / 12), f"{key} disagrees with its confusion matrix"
+        assert doc[key] >= EVAL_FLOOR, (f"{key} {doc[key]:.2f} on 12 fresh frames, below {EVAL_FLOOR:.2f} "
+                                        f"(a constant answer scores {majority_share:.2f}); {doc[confusion_key]}")
 
 
 def test_eval_refuses_a_training_seed():
@@ -38,6 +56,7 @@ def test_classify_one_close_up(tmp_path):
 
     with World.build("coffee_making", seed=0) as world:
         world.perform("grasp pot")
+        truth = world.task_state().gestures["hand_right"]  # GripTrans (Table 1): scoring only
         palm = np.array(world.human.hand.palm().position)
         frame = world.render()
         col, row = frame.intrinsics.project(palm)[0]
@@ -47,7 +66,9 @@ def test_classify_one_close_up(tmp_path):
     result = _testbed("gestures", "classify", str(path), "--json")
     assert result.returncode == 0, result.stderr
     doc = json.loads(result.stdout)
-    assert doc["gesture"] in GESTURES and 0 < doc["confidence"] <= 1
+    # measured: GripTrans at confidence 0.998 from the modified CNN, GripTrans from the traditional one
+    assert (doc["gesture"], doc["baseline_gesture"]) == (truth, truth), doc
+    assert 0.5 < doc["confidence"] <= 1
 
 
 def test_classify_rejects_what_is_not_an_image(tmp_path):

@@ -142,7 +142,9 @@ def test_read_only_hides_the_controls(served):
     probe = ViserProbe(viewer.url)
     try:
         assert probe.wait_for(lambda r: r.types.get("GuiHtmlMessage", 0) >= 1, timeout=10)
-        assert probe.snapshot().types.get("GuiButtonMessage", 0) == 0
+        # the controls (seven buttons) come in the same first batch as the panels when they are
+        # built; a second more gives any late one time to show
+        assert not probe.wait_for(lambda r: r.types.get("GuiButtonMessage", 0) > 0, timeout=1.0), probe.snapshot().types
     finally:
         probe.close()
 

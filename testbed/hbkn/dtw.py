@@ -90,11 +90,11 @@ def band_limits(n: int, m: int, radius: int) -> tuple[int, int]:
 @lru_cache(maxsize=1)
 def dtaidistance_available() -> bool:
     """True when dtaidistance's C extension loads (the fast backend exists)."""
-    try:
-        from dtaidistance import (
-            dtw_cc,  # noqa: F401
-            dtw_ndim,  # noqa: F401
-        )
+    import importlib
+
+    try:  # dtaidistance sets its own `dtw_cc` to None when the extension is missing: import the module
+        importlib.import_module("dtaidistance.dtw_cc")
+        importlib.import_module("dtaidistance.dtw_ndim")
     except Exception:  # any import failure just means: not available
         return False
     return True
