@@ -6,6 +6,9 @@ and what was expected). A `BadInput` is never a traceback at the command line.
 
 from __future__ import annotations
 
+import dataclasses
+import re
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -38,6 +41,10 @@ class BadInput(Exception):
     """Bad input from a user: a file, a command-line argument or a browser command.
 
     `source` names the file (or the argument / command) and `problems` each field at fault.
+    Library code names its own parameters, never a command-line flag: `BadInput("workers",
+    ...)` for a bad `workers=`, and `` `force` `` (in backquotes) where a message points to
+    another parameter. The command line turns those names into its flags in one place
+    (`for_flags`, applied by `testbed.cli`), so `workers` reads `--jobs` there.
     """
 
     def __init__(self, source: str | Path, problems: list[Problem] | Problem | str):
@@ -56,6 +63,23 @@ class BadInput(Exception):
         lines = [f"{self.source}: {len(self.problems)} problems"]
         lines += [f"  - {p}" for p in self.problems]
         return "\n".join(lines)
+
+    def for_flags(self, flags: Mapping[str, str]) -> BadInput:
+        """The same error as the command line says it: a source that is a parameter named in
+        `flags` (parameter -> flag, `{"workers": "--jobs"}`) becomes the flag, and so does each
+        `` `parameter` `` in a problem's text. Itself when nothing is renamed."""
+        if not flags:
+            return self
+        named = re.compile(r"`(" + "|".join(re.escape(k) for k in sorted(flags, key=len, reverse=True)) + r")`")
+
+        def say(text: str | None) -> str | None:
+            return named.sub(lambda m: flags[m.group(1)], text) if text else text
+
+        problems = [dataclasses.replace(p, expected=say(p.expected), got=say(p.got)) for p in self.problems]
+        source = flags.get(self.source, self.source)
+        if source == self.source and problems == self.problems:
+            return self
+        return BadInput(source, problems)
 
 
 class CheckFailed(Exception):

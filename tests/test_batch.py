@@ -17,7 +17,8 @@ from pathlib import Path
 import pytest
 
 from testbed.batch.local import ProcessPool, SerialPool
-from testbed.batch.scheduler import make_pool, run_jobs
+from testbed.batch.backends import make_pool
+from testbed.batch.scheduler import run_jobs
 from testbed.errors import BadInput
 
 # ----------------------------------------------------------------------------- jobs (module level: they travel by name)
@@ -152,11 +153,18 @@ def test_a_job_whose_worker_dies_on_every_try_is_reported_after_two():
 
 
 def test_bad_backend_arguments_name_the_argument():
-    for args, flag in ((("gpu",), "--backend"), (("serial", None, None, "127.0.0.1:6379"), "--ray-address"),
-                       (("processes", -1), "--jobs")):
+    """The library names its parameter; the command line says it as its flag (`for_flags`)."""
+    flags = {"backend": "--backend", "address": "--ray-address", "workers": "--jobs"}
+    for args, parameter in ((("gpu",), "backend"), (("serial", None, None, "127.0.0.1:6379"), "address"),
+                            (("processes", -1), "workers")):
         with pytest.raises(BadInput) as err:
             make_pool(*args)
-        assert err.value.source == flag
+        assert err.value.source == parameter
+        assert err.value.for_flags(flags).source == flags[parameter]
+    with pytest.raises(BadInput) as err:
+        make_pool("serial", None, None, "127.0.0.1:6379")
+    said = err.value.for_flags(flags).message
+    assert said.startswith("--ray-address: ") and "expected --backend ray with it, got --backend serial" in said
 
 
 def _closed_port() -> int:
@@ -171,7 +179,7 @@ def test_a_ray_address_where_no_ray_head_answers_is_refused_at_once(local_ray):
     started = time.monotonic()
     with pytest.raises(BadInput) as err:
         check_address(f"127.0.0.1:{_closed_port()}")
-    assert err.value.source == "--ray-address" and "nothing answers" in err.value.message
+    assert err.value.source == "address" and "nothing answers" in err.value.message
     # something listens, but it is not a Ray head: it answers a greeting as HTTP/1 would
     with socket.socket() as server:
         server.bind(("127.0.0.1", 0))

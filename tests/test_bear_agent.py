@@ -28,7 +28,9 @@ def test_the_tabletop_bear_perceives_only_its_toys_and_attends_to_the_moving_hum
         app.world.human.start("grasp cup")  # coffee making, far from the bear's toys
         _tick(app, 6.0)
         assert max(bear.mind.timeline.recent_if["human"]) == 1.0
-        assert bear.mind.focus in (None, "human", "ball", "toy_car")
+        # eq. 1: the human stopped last, so her IF is the highest (measured 0.07 against the
+        # toys' 0.001 after 6 s); the cup she moved is no object of the bear's
+        assert bear.mind.focus == "human", {k: list(v)[-1] for k, v in bear.mind.timeline.recent_if.items()}
         app.world.human.start("WO ball")  # a wave in front of the bear: attention on the moving human
         for _ in range(30 * 3):
             app.tick(1 / 30)
@@ -163,3 +165,24 @@ def test_the_panel_updates_only_what_changed():
     panel.update(State())
     assert first == 1 and panel._status.sets == 1  # unchanged: nothing sent again
     assert np.isfinite(panel._plot_period)
+
+
+def test_the_if_plot_draws_each_object_in_its_colour_from_the_scene_description():
+    """The panel has no colours of its own for the toys: it reads them from the scene the viewer
+    shows (each body's largest visual), and keeps one colour for the human's line."""
+    from testbed.contract.scene import BodyDescription, LinkDescription, SceneDescription, VisualShape
+    from testbed.contract.snapshot import Pose
+    from testbed.viewer.hbkn_panel import HUMAN_COLOUR
+
+    at = Pose((0, 0, 0), (0, 0, 0, 1))
+    ball = BodyDescription("ball", (LinkDescription("ball", (VisualShape("sphere", (0.035,), (0.0, 0.6, 0.2, 1), at),)),))
+    car = BodyDescription("toy_car", (
+        LinkDescription("chassis", (VisualShape("box", (0.12, 0.055, 0.022), (0.2, 0.1, 0.8, 1), at),)),
+        LinkDescription("wheel", (VisualShape("cylinder", (0.017, 0.012), (0.05, 0.05, 0.05, 1), at),), "chassis")))
+    panel = HBKNPanel()
+    panel.show_scene(SceneDescription("handmade", (ball, car)))
+    assert panel.colours == {"ball": "#009933", "toy_car": "#331acc"}  # the car's chassis, not its wheels
+    plot = render_plot([0.2, 0.4], {"human": [1, 0.8], "ball": [0.8, 0.6], "toy_car": [0.1, 0.2]}, "IF",
+                       colours=panel.colours)
+    for name, colour in (("human", HUMAN_COLOUR), ("ball", "#009933"), ("toy_car", "#331acc")):
+        assert f"data-name='{name}' points=" in plot and f"fill='{colour}'>{name}<" in plot

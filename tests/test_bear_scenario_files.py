@@ -1,5 +1,7 @@
-"""Bear scenario files: the shipped ones load; a bad one is one clear message naming the file
-and every field at fault (exit 2 from the command line), never a traceback or a scene."""
+"""Bear scenario files: the shipped ones load, name their task and are what their generator
+writes; a bad one is one clear message naming the file, every field at fault and its line
+(exit 2 from the command line, and from `testbed task validate` on its task folder), never a
+traceback or a scene."""
 
 from __future__ import annotations
 
@@ -12,7 +14,7 @@ import pytest
 
 from testbed.errors import BadInput
 from testbed.paths import PROJECT_ROOT
-from testbed.tasks.bear_scenario import load_bear_scenario
+from testbed.hbkn.bear_scenario import load_bear_scenario
 
 SCENARIOS = sorted((PROJECT_ROOT / "tasks" / "bear_play" / "scenarios").glob("*.yaml"))
 TABLE = json.loads((PROJECT_ROOT / "testbed" / "hbkn" / "table1.json").read_text())
@@ -27,7 +29,8 @@ def test_the_paper_s_experiments_and_every_table_1_participant_are_shipped():
 @pytest.mark.parametrize("path", SCENARIOS, ids=[p.stem for p in SCENARIOS])
 def test_shipped_scenarios_load(path):
     scenario = load_bear_scenario(path)
-    assert scenario.trials
+    assert scenario.trials and scenario.task.name == "bear_play"
+    assert scenario.task.path == str(PROJECT_ROOT / "tasks" / "bear_play" / "task.yaml")  # the folder's own task
     for trial in scenario.trials:
         assert trial.expect.intention is not None and trial.expect.object in trial.objects
         for step in trial.steps:
@@ -43,9 +46,19 @@ def test_table_1_files_follow_the_table():
     assert wrong.intention == "Pu" and wrong.confirmed is False
 
 
+def test_the_generator_writes_the_shipped_table_1_files(tmp_path):
+    done = subprocess.run([sys.executable, "tools/make_bear_scenarios.py", "--out", str(tmp_path)],
+                          capture_output=True, text=True, cwd=PROJECT_ROOT, timeout=120)
+    assert done.returncode == 0, done.stderr
+    written = sorted(tmp_path.glob("*.yaml"))
+    assert len(written) == len(TABLE["c_both"])
+    for path in written:
+        assert path.read_text() == (PROJECT_ROOT / "tasks/bear_play/scenarios" / path.name).read_text(), path.name
+
+
 def _write(tmp_path: Path, text: str) -> Path:
     path = tmp_path / "bad.yaml"
-    path.write_text(text)
+    path.write_text(text if text.startswith("task:") else "task: bear_play\n" + text)
     return path
 
 
@@ -58,6 +71,7 @@ BAD = {
     "which object": ("trials: [{objects: [ball, toy_car], steps: [Pu]}]", "trials[0].steps[0]"),
     "bad expectation": ("trials: [{objects: [ball], steps: [Pu], expect: {intention: Kick}}]", "trials[0].expect.intention"),
     "misspelt field": ("trials: [{objects: [ball], stepz: [Pu]}]", "stepz"),
+    "unknown task": ("task: teaparty\ntrials: [{objects: [ball]}]", "task"),
     "bad learned sequence": ("learned: {ball: 'Po, Zz'}\ntrials: [{objects: [ball]}]", "learned.ball"),
     "bad participant": ("participant: '../x'\ntrials: [{objects: [ball]}]", "participant"),
 }
@@ -89,3 +103,20 @@ def test_the_command_line_says_bad_input_with_exit_2(tmp_path):
     missing = subprocess.run([sys.executable, "-m", "testbed.cli", "hbkn", "scenario", str(tmp_path / "none.yaml")],
                              capture_output=True, text=True, cwd=PROJECT_ROOT, timeout=120)
     assert missing.returncode == 2 and "none.yaml" in missing.stderr and "Traceback" not in missing.stderr
+
+
+def test_task_validate_reports_a_broken_bear_scenario_with_its_file_and_line(tmp_path):
+    import shutil
+
+    folder = tmp_path / "bear_play"
+    shutil.copytree(PROJECT_ROOT / "tasks" / "bear_play", folder)
+    broken = folder / "scenarios" / "experiment1_ball.yaml"
+    text = broken.read_text()
+    line = next(k for k, row in enumerate(text.splitlines(), 1) if row.strip().startswith("steps:"))
+    broken.write_text(text.replace("steps: [Po,", "steps: [Kick,", 1))
+    done = subprocess.run([sys.executable, "-m", "testbed.cli", "task", "validate", str(folder), "--json"],
+                          capture_output=True, text=True, cwd=PROJECT_ROOT, timeout=300)
+    assert done.returncode == 2, done.stdout + done.stderr
+    (problem,) = json.loads(done.stdout)["stages"][1]["problems"]
+    assert problem["file"] == str(broken) and problem["line"] == line
+    assert problem["field"] == "trials[0].steps[0]" and "Kick" in problem["got"]

@@ -26,7 +26,7 @@ import numpy as np
 import pytest
 
 from testbed.batch.local import SerialPool
-from testbed.batch.scheduler import make_pool
+from testbed.batch.backends import make_pool
 from testbed.cli import main
 from testbed.errors import BadInput
 from testbed.sweep import plot
@@ -56,12 +56,12 @@ def test_seed_ranges_and_noise_lists():
     for text in ("5-2", "-3", "a-b", "1-", "", "0-2,,3"):
         with pytest.raises(BadInput) as err:
             parse_seeds(text)
-        assert err.value.source == "--seeds"
+        assert err.value.source == "seeds"  # the library names its parameter; the command line, --seeds
     assert "low to high" in str(pytest.raises(BadInput, parse_seeds, "5-2").value)
     for text in ("-0.1", "1.5", "nan", "x", "0,,0.1"):
         with pytest.raises(BadInput) as err:
             parse_noise(text)
-        assert err.value.source == "--perception-noise"
+        assert err.value.source == "perception_noise"
 
 
 def test_the_wilson_interval():
@@ -96,7 +96,8 @@ def test_a_resume_runs_only_the_jobs_without_a_row(tmp_path):
     rows[jobs[0].key]["digest"] = "d0"  # a row made from another version of the files
     with pytest.raises(BadInput) as err:
         to_run(jobs, rows, tmp_path)
-    assert "--force" in err.value.message
+    assert "`force`" in err.value.message  # its parameter; the command line says --force
+    assert "pass --force" in err.value.for_flags({"force": "--force", "out": "--out"}).message
     # a damaged last line (an interrupt while it was written) is dropped
     path = tmp_path / "results.jsonl"
     path.write_text(json.dumps(rows[jobs[1].key]) + "\n" + '{"file": "s.yaml", "meth')
@@ -330,7 +331,6 @@ def test_a_recording_on_ray_is_the_same_byte_for_byte(local_ray, tmp_path):
     import dataclasses
 
     from testbed.authoring.record import plan_jobs, record
-    from testbed.batch.scheduler import record_runner
     from testbed.intent.task_model import model_of
     from testbed.tasks.loader import load_task
 
@@ -338,8 +338,8 @@ def test_a_recording_on_ray_is_the_same_byte_for_byte(local_ray, tmp_path):
     model = model_of(task)
     jobs = [dataclasses.replace(j, actions=j.actions[:1]) for j in plan_jobs(task, model, next(iter(model.demonstrations)),
                                                                              2, seed=5)]
-    here = record(jobs, tmp_path / "serial" / "demo.jsonl.gz", 1)
-    on_ray = record(jobs, tmp_path / "ray" / "demo.jsonl.gz", 2, run=record_runner("ray"))
+    here = record(jobs, tmp_path / "serial" / "demo.jsonl.gz")
+    on_ray = record(jobs, tmp_path / "ray" / "demo.jsonl.gz", lambda: make_pool("ray", 2))
     assert here.recorded == on_ray.recorded == 2 and not on_ray.failed
     data = (tmp_path / "ray" / "demo.jsonl.gz").read_bytes()
     assert data == (tmp_path / "serial" / "demo.jsonl.gz").read_bytes()

@@ -1,6 +1,6 @@
 """Write the bear scenarios of Table 1's participants from the paper's table.
 
-    .venv/bin/python tools/make_bear_scenarios.py [--out tasks/bear_play/scenarios]
+    .venv/bin/python tools/make_bear_scenarios.py [--out tasks/bear_play/scenarios] [--task bear_play]
 
 One file per participant, `table1_P<n>.yaml`, with the participant's trials in the paper's
 order: (a) the ball alone, (b) the toy car alone (P2 twice), (c) both objects. The human's
@@ -62,7 +62,7 @@ def _trial(name: str, obj: str, row: dict) -> dict:
     }
 
 
-def scenarios(table: dict) -> dict[str, dict]:
+def scenarios(table: dict, task: str = "bear_play") -> dict[str, dict]:
     out: dict[str, dict] = {}
     numbers = [row["participant"] for row in table["c_both"]]
     for k, p in enumerate(numbers):
@@ -83,6 +83,7 @@ def scenarios(table: dict) -> dict[str, dict]:
             "expect": {"recognised": list(c["sequence"]), "object": obj, "intention": verb},
         })
         out[f"table1_{p}.yaml"] = {
+            "task": task,
             "name": f"table1_{p}",
             "description": f"Table 1, participant {p}: (a) the ball, (b) the toy car, (c) both objects "
                            f"({c['intention'].lower()}).",
@@ -96,11 +97,12 @@ def scenarios(table: dict) -> dict[str, dict]:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=Path, default=tasks_dir() / "bear_play" / "scenarios")
+    parser.add_argument("--task", default="bear_play", help="the task the scenarios play in (their task: field)")
     args = parser.parse_args()
     table = json.loads(TABLE.read_text())
     args.out.mkdir(parents=True, exist_ok=True)
     written = []
-    for name, doc in scenarios(table).items():
+    for name, doc in scenarios(table, args.task).items():
         header = (f"# {doc['description']}\n# Written by tools/make_bear_scenarios.py from testbed/hbkn/table1.json; "
                   "run with `testbed hbkn scenario`.\n")
         (args.out / name).write_text(header + yaml.safe_dump(doc, sort_keys=False, width=110))

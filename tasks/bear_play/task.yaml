@@ -20,3 +20,7 @@ actions:
   - {name: "Gr {target}", motion: behaviour, behaviour: Gr, targets: [ball, toy_car]}
   - {name: "Re {target}", motion: behaviour, behaviour: Re, targets: [ball, toy_car]}
   - {name: "Th {target}", motion: behaviour, behaviour: Th, targets: [ball, toy_car]}
+  # Not behaviours the bear reads: the human hands back a toy the bear asked for and cannot
+  # reach, or sets one back in front of it, by grasping it and placing it where it started.
+  - {name: "grasp {target}", motion: grasp, targets: [ball, toy_car]}
+  - {name: "place {target}", motion: place, to: home, targets: [ball, toy_car]}

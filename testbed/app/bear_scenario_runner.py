@@ -1,6 +1,6 @@
 """Bear scenarios in the scene, headless: the HBKN paper's experiments, checked trial by trial.
 
-`run_bear_scenario` plays a bear scenario (testbed/tasks/bear_scenario.py): one world per
+`run_bear_scenario` plays a bear scenario (testbed/hbkn/bear_scenario.py): one world per
 trial, the simulated human showing the trial's behaviours and giving its feedback, the bear
 (`BearAgent`: tracker, attention, DTW, HBKN, acting) reading and answering at the app's rate.
 The human's side of it lives here: resting between behaviours so that the pauses cut them,
@@ -68,18 +68,14 @@ class TrialResult:
 
 
 def scenario_task(base, objects):
-    """The bear_play task with only `objects` on the table (the paper's virtual objects that
-    appear in front of the robot), plus the human's `grasp X` and `place X` (back home), used
-    when the bear asks for an object it cannot reach."""
+    """The scenario's task with only `objects` on the table (the paper's virtual objects that
+    appear in front of the robot), and only the actions on them (or on no prop). The human's
+    side uses the task's own actions: the behaviours, and `grasp X` / `place X` (back home)
+    to hand back a toy the bear asked for or set one back in front of it."""
     import dataclasses
-
-    from testbed.tasks.spec import Action
 
     props = tuple(p for p in base.props if p.name in objects)
     actions = {name: a for name, a in base.actions.items() if a.target is None or a.target in objects}
-    for o in objects:
-        actions[f"grasp {o}"] = Action(f"grasp {o}", "grasp", target=o)
-        actions[f"place {o}"] = Action(f"place {o}", "place", target=o, to="home")
     return dataclasses.replace(base, props=props, actions=actions)
 
 

@@ -21,8 +21,8 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from testbed.contract.palette import reward_colour
 from testbed.errors import BadInput, Problem
-from testbed.viewer.intent_diagram import reward_colour
 
 PANEL_W = 560
 ROW_H = 18
@@ -178,12 +178,12 @@ def write(doc: dict, out: Path) -> Path:
     """Draw the compiled model into `out` (.svg or .png)."""
     suffix = out.suffix.lower()
     if suffix not in (".svg", ".png"):
-        raise BadInput("--out", Problem("", "a file ending in .svg or .png", str(out)))
+        raise BadInput("out", Problem("", "a file ending in .svg or .png", str(out)))
     if not out.parent.exists():
-        raise BadInput("--out", Problem("", "a file in an existing folder", str(out)))
+        raise BadInput("out", Problem("", "a file in an existing folder", str(out)))
     drawing = draw(doc)
     if suffix == ".svg":
         out.write_text(drawing.svg())
     elif not cv2.imwrite(str(out), drawing.png()[:, :, ::-1]):
-        raise BadInput("--out", Problem("", "a writable .png path", str(out)))
+        raise BadInput("out", Problem("", "a writable .png path", str(out)))
     return out

@@ -25,11 +25,11 @@ TEMPLATES = Path(__file__).with_name("templates")
 def new_task(name: str, source: str | None = None, folder: Path | None = None) -> Path:
     """Create the task folder `folder/name` (default: the tasks folder); its task file."""
     if not NAME.match(name):
-        raise BadInput("NAME", Problem("", "a task name of lower-case letters, digits and _ (starting with a letter)",
+        raise BadInput("name", Problem("", "a task name of lower-case letters, digits and _ (starting with a letter)",
                                        repr(name)))
     parent = Path(folder) if folder is not None else tasks_dir()
     if parent.exists() and not parent.is_dir():
-        raise BadInput("--dir", Problem("", "a folder", f"{parent} is a file"))
+        raise BadInput("folder", Problem("", "a folder", f"{parent} is a file"))
     target = parent / name
     if target.exists():
         raise BadInput(target, Problem("", "a folder that does not exist yet (nothing is overwritten)", "it exists"))

@@ -4,17 +4,23 @@
 2. **The model, symbolically** (`intent.task_model` checks all of it as it compiles): the goal
    is reachable from the start, every action is possible in some reachable state, every state
    but the goal has a way on (an action to another state), each demonstration's plan and
-   imperfections are valid step by step; and each scenario beside the task names known
-   actions. Notes (not faults): states from which a demonstrated goal cannot be reached,
-   demonstrations not recorded yet.
+   imperfections are valid step by step; and each scenario beside the task loads (its file
+   and line for every fault). Notes (not faults): states from which a demonstrated goal
+   cannot be reached, demonstrations not recorded yet.
 3. **In the scene** (`--physical`): each demonstration's plan is performed `trials` times
    (seeded) by the simulated human; after every step the state perception reads back must be
    the state the model predicts. The first step where they differ is reported with the frame
    saved as PNG, and with the state the simulator really is in (read through the same
-   predicates), which says whether the motion or the eye was wrong.
+   predicates), which says whether the motion or the eye was wrong. The trials are jobs of
+   `testbed.batch` (`workers` of them side by side in worker processes); one that raises, or
+   whose worker dies twice, is reported with its error.
 
-Stages 1 and 2 make a faulty file bad input (exit 2); a stage 3 mismatch is a failed check
-(exit 1). A stage runs only if the ones before it passed.
+A scenario file is one of two kinds, told apart by its top-level keys (`scenario_kind`): an
+intention scenario has `steps:` (`tasks.scenario`), a bear scenario has `trials:` (the HBKN
+experiments, `hbkn.bear_scenario`); each is read with its own schema.
+
+Stages 1 and 2 make a faulty file bad input (exit 2); a stage 3 mismatch or failed trial is a
+failed check (exit 1). A stage runs only if the ones before it passed.
 """
 
 from __future__ import annotations
@@ -24,7 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
-from testbed.authoring.record import run_in_processes
+from testbed.batch.backends import make_pool
+from testbed.batch.scheduler import run_jobs
 from testbed.errors import EXIT_BAD_INPUT, EXIT_CHECK_FAILED, EXIT_OK, BadInput, Problem
 from testbed.intent.task_model import TaskModel, models_of
 from testbed.tasks.loader import load_task, task_path
@@ -100,18 +107,19 @@ class Report:
     mismatches: list[Mismatch] = field(default_factory=list)
     trials: int = 0
     steps_checked: int = 0
+    failed: list[str] = field(default_factory=list)  # stage 3 trials that raised (or whose worker died)
 
     @property
     def exit_code(self) -> int:
         if any(s.findings for s in self.stages[:2]):
             return EXIT_BAD_INPUT
-        return EXIT_CHECK_FAILED if self.mismatches else EXIT_OK
+        return EXIT_CHECK_FAILED if self.mismatches or self.failed else EXIT_OK
 
     def to_dict(self) -> dict:
         return {"file": self.path, "task": self.task, "ok": self.exit_code == EXIT_OK,
                 "stages": [s.to_dict() for s in self.stages],
                 "physical": {"trials": self.trials, "steps": self.steps_checked,
-                             "mismatches": [m.to_dict() for m in self.mismatches]}}
+                             "mismatches": [m.to_dict() for m in self.mismatches], "failed": list(self.failed)}}
 
     def lines(self) -> list[str]:
         out = [f"validate {self.path}" + (f" (task {self.task})" if self.task else "")]
@@ -121,12 +129,13 @@ class Report:
                                                                      if s.number < 3 or self.exit_code else
                                                                      " (--physical runs it)"))
                 continue
-            bad = len(s.findings) + (len(self.mismatches) if s.number == 3 else 0)
+            bad = len(s.findings) + (len(self.mismatches) + len(self.failed) if s.number == 3 else 0)
             extra = f" ({self.trials} trials, {self.steps_checked} steps)" if s.number == 3 else ""
             out.append(f"stage {s.number}, {s.name}: " + (f"{bad} problem(s)" if bad else "ok") + extra)
             out += [f"  - {f}" for f in s.findings]
             if s.number == 3:
                 out += [f"  - {m}" for m in self.mismatches]
+                out += [f"  - {f}" for f in self.failed]
             out += [f"  note: {n}" for n in s.notes]
         return out
 
@@ -161,13 +170,22 @@ def validate(path: str | Path, physical: bool = False, trials: int = 1, seed: in
     known = [name for model in models for name in model.demonstrations]
     unknown = [d for d in demonstrations or () if d not in known]
     if unknown:
-        raise BadInput("--demonstration", Problem("", f"a demonstration of the task ({', '.join(known)})",
-                                                  ", ".join(unknown)))
+        raise BadInput("demonstrations", Problem("", f"a demonstration of the task ({', '.join(known)})",
+                                                 ", ".join(unknown)))
+    if workers < 1:
+        raise BadInput("workers", Problem("", "a whole number of at least 1", str(workers)))
     jobs = [(task.path, model.name, name, k, seed + k, str(out))
             for model in models for name in model.demonstrations
             if demonstrations is None or name in demonstrations for k in range(trials)]
-    for trial_steps, mismatch in run_in_processes(check_trial, jobs, workers):
+    pool = make_pool("processes" if workers > 1 and len(jobs) > 1 else "serial", min(workers, len(jobs) or 1))
+    for outcome in run_jobs(pool, check_trial, jobs):
         report.trials += 1
+        if not outcome.ok:
+            _, model_name, demo_name, trial, trial_seed, _ = outcome.job
+            report.failed.append(f"{model_name}/{demo_name} trial {trial} (seed {trial_seed}) could not be "
+                                 f"performed: {outcome.error}")
+            continue
+        trial_steps, mismatch = outcome.value
         report.steps_checked += trial_steps
         if mismatch is not None:
             report.mismatches.append(mismatch)
@@ -189,12 +207,15 @@ def _check_model(model: TaskModel, stage: Stage) -> None:
 
 
 def _check_scenarios(task: Task, stage: Stage) -> None:
-    from testbed.tasks.scenario import load_scenario
+    """Each scenario beside the task, read with its kind's schema (intention or bear)."""
+    from testbed.hbkn.bear_scenario import load_bear_scenario
+    from testbed.tasks.scenario import load_scenario, scenario_kind
 
     folder = Path(task.path).parent / "scenarios"
     for path in sorted(folder.glob("*.yaml")) if folder.is_dir() else ():
+        load = load_bear_scenario if scenario_kind(path) == "bear" else load_scenario
         try:
-            load_scenario(path)
+            load(path)
         except BadInput as err:
             if err.source == str(path):
                 stage.findings += [Finding(str(path), p) for p in err.problems]
@@ -213,7 +234,7 @@ def check_trial(job: tuple) -> tuple[int, Mismatch | None]:
     from testbed.app.perception_agent import PerceptionAgent
     from testbed.app.readings import reading_from, reading_from_truth
     from testbed.authoring.record import _reader
-    from testbed.cli._common import write_png
+    from testbed.contract.png import write_png
     from testbed.intent.state_tracker import StateTracker
     from testbed.intent.task_model import model_of
 

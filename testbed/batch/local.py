@@ -17,7 +17,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from testbed.batch.scheduler import Event
+from testbed.batch.pool import Event
 
 
 def worker_name() -> str:

@@ -28,7 +28,7 @@ from collections.abc import Callable
 from typing import Any
 
 from testbed.batch.local import call
-from testbed.batch.scheduler import Event
+from testbed.batch.pool import Event
 from testbed.errors import BadInput, Problem
 
 #: How long the address check waits for the head to accept and to answer (seconds).
@@ -52,7 +52,7 @@ def local_ray_env() -> None:
 
 
 def _bad(got: str) -> BadInput:
-    return BadInput("--ray-address", Problem("", _EXPECTED, got))
+    return BadInput("address", Problem("", _EXPECTED, got))
 
 
 def parse_address(address: str) -> tuple[str, int] | None:
@@ -108,7 +108,7 @@ def connect(address: str | None):
     try:
         import ray
     except ImportError:
-        raise BadInput("--backend", Problem("", "Ray installed for --backend ray: pip install -e '.[ray]'",
+        raise BadInput("backend", Problem("", "Ray installed for `backend` ray: pip install -e '.[ray]'",
                                             "no module named ray")) from None
     if ray.is_initialized():
         return ray, False

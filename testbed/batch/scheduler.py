@@ -14,24 +14,12 @@ import time
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Any
 
-from testbed.errors import BadInput, Problem
-
-BACKENDS = ("serial", "processes", "ray")
+from testbed.batch.pool import Pool
 
 #: A job whose worker died is given this many more tries (the issue: "retried once").
 RETRIES = 1
-
-
-@dataclass(frozen=True)
-class Event:
-    """What a pool saw happen to one ticket."""
-
-    ticket: int
-    kind: str  # "done", "raised", "died" or "timeout"
-    payload: Any = None  # the value (done) or what went wrong (text)
-    worker: str = ""  # host:pid of the worker, where known
 
 
 @dataclass(frozen=True)
@@ -48,18 +36,6 @@ class Outcome:
     @property
     def ok(self) -> bool:
         return self.error is None
-
-
-class Pool(Protocol):
-    capacity: int
-
-    def submit(self, ticket: int, fn: Callable, job: Any) -> None: ...
-
-    def wait(self, timeout: float) -> list[Event]: ...
-
-    def kill(self, ticket: int) -> None: ...
-
-    def close(self) -> None: ...
 
 
 def run_jobs(pool: Pool, fn: Callable, jobs: Iterable, timeout: float | None = None,
@@ -108,41 +84,3 @@ def run_jobs(pool: Pool, fn: Callable, jobs: Iterable, timeout: float | None = N
 
 def _timed_out(timeout: float | None) -> str:
     return f"timed out: still running after {timeout:g} s (--job-timeout), its worker was killed"
-
-
-def make_pool(backend: str, workers: int | None = None, timeout: float | None = None,
-              address: str | None = None) -> Pool:
-    """The pool of a backend: `serial` (this process), `processes` (this machine's cores, or
-    `workers` of them), `ray` (a local Ray with this machine's cores, or the cluster at
-    `address`; `workers` jobs at a time, default one per CPU of the cluster)."""
-    if backend not in BACKENDS:
-        raise BadInput("--backend", Problem("", f"one of {', '.join(BACKENDS)}", repr(backend)))
-    if address is not None and backend != "ray":
-        raise BadInput("--ray-address", Problem("", "--backend ray with it", f"--backend {backend}"))
-    if workers is not None and workers < 0:
-        raise BadInput("--jobs", Problem("", "a whole number of at least 1", str(workers)))
-    if backend == "serial":
-        from testbed.batch.local import SerialPool
-
-        return SerialPool(timeout)
-    if backend == "processes":
-        import os
-
-        from testbed.batch.local import ProcessPool
-
-        return ProcessPool(workers or os.cpu_count() or 1)
-    from testbed.batch.ray_pool import RayPool
-
-    return RayPool(address, workers)
-
-
-def record_runner(backend: str, address: str | None = None, timeout: float | None = None) -> Callable:
-    """`run(fn, jobs, workers)` for `authoring.record.record`: its (job, outcome) pairs, with a
-    job the backend could not finish as (job, what went wrong), as a failed trial is there."""
-
-    def run(fn: Callable, jobs: list, workers: int) -> Iterator:
-        pool = make_pool(backend, workers or None, timeout, address)
-        for outcome in run_jobs(pool, fn, jobs, timeout):
-            yield outcome.value if outcome.ok else (outcome.job, outcome.error)
-
-    return run

@@ -72,13 +72,33 @@ def _run(argv: list[str] | None) -> int:
         sys.stdout.flush()  # a closed pipe shows up here, not at the interpreter's exit
         return status
     except BadInput as err:
-        _report(args, "bad_input", err.message)
+        _report(args, "bad_input", err.for_flags(flags(parser, args)).message)
         return EXIT_BAD_INPUT
     except CheckFailed as err:
         _report(args, "check_failed", str(err))
         return EXIT_CHECK_FAILED
     except KeyboardInterrupt:
         return 130
+
+
+def flags(parser: argparse.ArgumentParser, args: argparse.Namespace) -> dict[str, str]:
+    """Library parameter -> what this command line calls it, for `BadInput.for_flags`: each
+    argument of the verb that ran (its parser and the subverb's, `dest` -> `--flag`, a
+    positional by its metavar), then the aliases the verb declared where a parameter and its
+    flag differ (`_common.flag_aliases`: `workers` -> the argument `jobs`, so `--jobs`)."""
+    out: dict[str, str] = {}
+    while parser is not None:
+        chosen = None
+        for action in parser._actions:
+            if isinstance(action, argparse._SubParsersAction):
+                chosen = action.choices.get(getattr(args, action.dest, None) or "")
+            elif action.option_strings:
+                out[action.dest] = max(action.option_strings, key=len)
+            elif action.dest is not argparse.SUPPRESS:
+                out[action.dest] = action.metavar if isinstance(action.metavar, str) else action.dest
+        parser = chosen
+    aliases = getattr(args, "flag_aliases", None) or {}
+    return out | {parameter: out.get(argument, argument) for parameter, argument in aliases.items()}
 
 
 def _reader_gone() -> int:

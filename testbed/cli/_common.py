@@ -17,6 +17,14 @@ def add_task(parser: argparse.ArgumentParser, default: str | None = None) -> Non
     parser.add_argument("--task", default=default, required=default is None,
                         help="a task name (a folder of tasks/) or a path to a task file")
     parser.add_argument("--seed", type=int, default=0, help="seed of every random draw (default 0)")
+    flag_aliases(parser, name_or_path="task")
+
+
+def flag_aliases(parser: argparse.ArgumentParser, **aliases: str) -> None:
+    """Where a library parameter is not named as the verb's argument: `workers="jobs"` makes
+    a `BadInput("workers", ...)` from the library read `--jobs` (testbed.cli `flags`). An
+    argument's own name needs no alias (`backend` is `--backend` already)."""
+    parser.set_defaults(flag_aliases={**(parser.get_default("flag_aliases") or {}), **aliases})
 
 
 def emit(args: argparse.Namespace, document: dict, lines: list[str]) -> None:
@@ -41,9 +49,3 @@ def output_dir(path: str, argument: str = "--out") -> Path:
     out.mkdir(parents=True, exist_ok=True)
     return out
 
-
-def write_png(path: Path, rgb) -> None:
-    import cv2
-
-    if not cv2.imwrite(str(path), rgb[:, :, ::-1]):
-        raise BadInput("--out", Problem("", "a writable .png path", str(path)))

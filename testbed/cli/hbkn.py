@@ -292,7 +292,7 @@ def _add_scenario(sub) -> None:
 def _scenario(args: argparse.Namespace) -> int:
     from testbed.app.bear_scenario_runner import run_bear_scenario
     from testbed.errors import EXIT_CHECK_FAILED
-    from testbed.tasks.bear_scenario import load_bear_scenario
+    from testbed.hbkn.bear_scenario import load_bear_scenario
 
     scenario = load_bear_scenario(args.file)
     if args.store is not None and args.store.exists() and not args.store.is_dir():

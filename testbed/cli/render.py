@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import argparse
 
-from testbed.cli._common import add_json, add_task, emit, output_file, write_png
+from testbed.cli._common import add_json, add_task, emit, output_file
+from testbed.contract.png import write_png
 from testbed.errors import EXIT_OK
 from testbed.sim.world import World
 from testbed.tasks.loader import load_task, with_camera_size

@@ -2,8 +2,9 @@
 
 Intention scenarios (`tasks/<task>/scenarios/*.yaml` with `steps`) run the human's actions
 and compare the intention model's suggestion with each step's `expect`; bear scenarios
-(`tasks/bear_play/scenarios/*.yaml` with `trials`) run the HBKN experiments (the same runner
-as `testbed hbkn scenario`). Exit 0: every step passed; 1: a mismatch; 2: a bad file.
+(`tasks/bear_play/scenarios/*.yaml` with `trials`: `tasks.scenario.scenario_kind`) run the
+HBKN experiments (the same runner as `testbed hbkn scenario`). Exit 0: every step passed;
+1: a mismatch; 2: a bad file.
 """
 
 from __future__ import annotations
@@ -12,8 +13,6 @@ import argparse
 import sys
 from pathlib import Path
 from xml.etree import ElementTree as ET
-
-import yaml
 
 from testbed.cli._common import emit, output_file
 from testbed.errors import EXIT_CHECK_FAILED, EXIT_OK, BadInput, Problem
@@ -34,26 +33,18 @@ def register(subparsers) -> None:
     p.set_defaults(func=run)
 
 
-def _is_bear(path: Path) -> bool:
-    try:
-        data = yaml.safe_load(path.read_text())
-    except (OSError, yaml.YAMLError):
-        return False  # the intention loader reports it
-    return isinstance(data, dict) and "trials" in data and "steps" not in data
-
-
 def run(args: argparse.Namespace) -> int:
     from testbed.app.perception_agent import PerceptionAgent
     from testbed.app.scenario_runner import run_scenario
-    from testbed.tasks.scenario import load_scenario
+    from testbed.tasks.scenario import load_scenario, scenario_kind
 
     if not 0.0 <= args.perception_noise <= 1.0:
         raise BadInput("--perception-noise", Problem("", "a rate in [0, 1]", str(args.perception_noise)))
     junit = output_file(args.junit, "--junit") if args.junit else None
     loaded = []
     for path in args.files:  # validate every file before running any
-        if _is_bear(path):
-            from testbed.tasks.bear_scenario import load_bear_scenario
+        if scenario_kind(path) == "bear":
+            from testbed.hbkn.bear_scenario import load_bear_scenario
             loaded.append(("bear", load_bear_scenario(path)))
         else:
             loaded.append(("intent", load_scenario(path)))

@@ -19,8 +19,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from testbed.batch.scheduler import BACKENDS
-from testbed.cli._common import emit, output_dir
+from testbed.batch.backends import BACKENDS
+from testbed.cli._common import emit, flag_aliases, output_dir
 from testbed.errors import EXIT_CHECK_FAILED, EXIT_OK, BadInput, Problem
 
 
@@ -45,6 +45,7 @@ def register(subparsers) -> None:
     p.add_argument("--retry-errors", action="store_true", help="run again the jobs whose row is an error")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=run)
+    flag_aliases(p, workers="jobs", address="ray_address")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -66,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
         check_address(args.ray_address)  # at once, before any job: Ray's own connect retries for minutes
     out = output_dir(args.out)
 
-    from testbed.batch.scheduler import make_pool  # light; the pools import their libraries when made
+    from testbed.batch.backends import make_pool  # light; the pools import their libraries when made
     from testbed.sweep.runner import sweep
     from testbed.sweep.summary import table
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 
 from testbed.app.loop import App
+from testbed.cli._common import flag_aliases
 from testbed.cli._serve import add_server_options, perception_for, serve
 from testbed.tasks.loader import load_task
 from testbed.viewer.server import Viewer
@@ -16,6 +17,7 @@ def register(subparsers) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of every random draw (default 0)")
     add_server_options(p)
     p.set_defaults(func=run)
+    flag_aliases(p, name_or_path="task")
 
 
 def run(args: argparse.Namespace) -> int:

@@ -50,34 +50,34 @@ def key_of(row: dict) -> tuple[str, str, float, int]:
     return (row["file"], row["method"], float(row["noise"]), int(row["seed"]))
 
 
-def parse_seeds(text: str) -> tuple[int, ...]:
+def parse_seeds(seeds: str) -> tuple[int, ...]:
     """`0-99`, `3`, `0-4,10`: the seeds in the order given, each once."""
-    seeds: list[int] = []
-    for part in (p.strip() for p in text.split(",")):
+    out: list[int] = []
+    for part in (p.strip() for p in seeds.split(",")):
         low, dash, high = part.partition("-")
         if not part or not low.strip().isdigit() or (dash and not high.strip().isdigit()):
-            raise BadInput("--seeds", Problem("", "seeds and ranges of seeds, like 0-99 or 0-4,10 "
-                                                  "(whole numbers from 0)", repr(text)))
+            raise BadInput("seeds", Problem("", "seeds and ranges of seeds, like 0-99 or 0-4,10 "
+                                                "(whole numbers from 0)", repr(seeds)))
         first, last = int(low), int(high) if dash else int(low)
         if last < first:
-            raise BadInput("--seeds", Problem("", f"a range from low to high ({last}-{first}?)", repr(part)))
-        if last - first + 1 + len(seeds) > MAX_SEEDS:
-            raise BadInput("--seeds", Problem("", f"at most {MAX_SEEDS} seeds", repr(text)))
-        seeds.extend(range(first, last + 1))
-    return tuple(dict.fromkeys(seeds))
+            raise BadInput("seeds", Problem("", f"a range from low to high ({last}-{first}?)", repr(part)))
+        if last - first + 1 + len(out) > MAX_SEEDS:
+            raise BadInput("seeds", Problem("", f"at most {MAX_SEEDS} seeds", repr(seeds)))
+        out.extend(range(first, last + 1))
+    return tuple(dict.fromkeys(out))
 
 
-def parse_noise(text: str) -> tuple[float, ...]:
+def parse_noise(perception_noise: str) -> tuple[float, ...]:
     """`0,0.05,0.1`: the rates at which perception's readings are replaced by wrong ones."""
     rates: list[float] = []
-    for part in (p.strip() for p in text.split(",")):
+    for part in (p.strip() for p in perception_noise.split(",")):
         try:
             rate = float(part)
         except ValueError:
             rate = math.nan
         if not 0.0 <= rate <= 1.0:
-            raise BadInput("--perception-noise", Problem("", "rates in [0, 1], comma separated, like 0,0.05,0.1",
-                                                         repr(part)))
+            raise BadInput("perception_noise", Problem("", "rates in [0, 1], comma separated, like 0,0.05,0.1",
+                                                       repr(part)))
         rates.append(rate)
     return tuple(dict.fromkeys(rates))
 
@@ -105,9 +105,9 @@ def plan(files: list[Path], seeds: tuple[int, ...] | None, noises: tuple[float, 
     from testbed.tasks.scenario import load_scenario
 
     if method not in METHODS:
-        raise BadInput("--method", Problem("", f"one of {', '.join(METHODS)}", repr(method)))
+        raise BadInput("method", Problem("", f"one of {', '.join(METHODS)}", repr(method)))
     if not files:
-        raise BadInput("FILE", Problem("", "at least one scenario file", "none"))
+        raise BadInput("files", Problem("", "at least one scenario file", "none"))
     jobs = []
     for path in dict.fromkeys(Path(f) for f in files):
         scenario = load_scenario(path)

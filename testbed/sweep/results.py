@@ -49,7 +49,7 @@ def to_run(jobs: list[SweepJob], rows: dict[tuple, dict], path: Path, force: boo
     stale = [j for j in jobs if j.key in rows and rows[j.key].get("digest") != j.digest]
     if stale:
         raise BadInput(path, Problem("", "rows made from the same scenario and task files as this sweep "
-                                         "(pass --force to run those jobs again, or give another --out)",
+                                         "(pass `force` to run those jobs again, or give another `out`)",
                                      f"{len(stale)} row(s) of {stale[0].file} made from other versions"))
     return [j for j in jobs if j.key not in rows or (retry_errors and rows[j.key].get("error"))]
 

@@ -18,7 +18,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from testbed.batch.scheduler import Pool, run_jobs
+from testbed.batch.pool import Pool
+from testbed.batch.scheduler import run_jobs
 from testbed.sweep import plot, results
 from testbed.sweep.grid import SweepJob, key_of
 from testbed.sweep.job import MEASURED, error_row, run_job

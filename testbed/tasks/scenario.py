@@ -12,6 +12,10 @@ A step's `human` action is performed by the simulated human, its `robot` action 
 intention model should then give, and `correction: true` / `false` whether it must be shown
 as a correction of a wrong step (checked by `testbed scenario run`). Validated on load like
 a task file: unknown actions are an error naming the step.
+
+A scenario folder may also hold bear scenarios (the HBKN experiments, `trials:` instead of
+`steps:`, read by `testbed.hbkn.bear_scenario`): `scenario_kind` tells the two apart by the
+file's top-level keys. Both kinds name their task the same way (`task_of`).
 """
 
 from __future__ import annotations
@@ -24,7 +28,8 @@ from pydantic.dataclasses import dataclass
 
 from testbed.errors import BadInput, Problem
 from testbed.tasks.lines import locate
-from testbed.tasks.loader import _problem, load_task
+from testbed.tasks.loader import load_task
+from testbed.tasks.problems import problem_of
 from testbed.tasks.spec import Task
 
 _STRICT = ConfigDict(extra="forbid", frozen=True)
@@ -56,6 +61,31 @@ class Scenario:
     steps: tuple[Step, ...]
 
 
+def scenario_kind(path: str | Path) -> str:
+    """"bear" for a file whose top level has `trials:` and no `steps:` (a bear scenario),
+    else "intention" (whose loader also reports a file that is no scenario at all)."""
+    try:
+        data = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError):
+        return "intention"
+    return "bear" if isinstance(data, dict) and "trials" in data and "steps" not in data else "intention"
+
+
+def task_of(file: Path, name: str) -> Task:
+    """The task a scenario file names in its `task:` field: the task file of the folder the
+    scenario lies in (`<task>/scenarios/x.yaml` -> `<task>/task.yaml`) when that folder is the
+    task named (so a copied task folder runs its own scenarios), else the task by name or path.
+    BadInput naming the scenario file and its `task` field when it does not load."""
+    ref = name
+    sibling = file.parent.parent / "task.yaml"
+    if sibling.is_file() and sibling.parent.name == name:
+        ref = str(sibling)
+    try:
+        return load_task(ref)
+    except BadInput as err:
+        raise BadInput(file, locate(file, [Problem("task", "a task that loads", err.message)])) from None
+
+
 def load_scenario(path: str | Path) -> Scenario:
     file = Path(path)
     try:
@@ -69,15 +99,8 @@ def load_scenario(path: str | Path) -> Scenario:
     try:
         spec = TypeAdapter(ScenarioFile).validate_python(data)
     except ValidationError as err:
-        raise BadInput(file, locate(file, [_problem(e) for e in err.errors()])) from None
-    task_ref = spec.task
-    sibling = file.parent.parent / "task.yaml"
-    if sibling.is_file() and sibling.parent.name == spec.task:
-        task_ref = str(sibling)
-    try:
-        task = load_task(task_ref)
-    except BadInput as err:
-        raise BadInput(file, Problem("task", "a task that loads", err.message)) from None
+        raise BadInput(file, locate(file, [problem_of(e) for e in err.errors()])) from None
+    task = task_of(file, spec.task)
     problems = []
     for k, step in enumerate(spec.steps):
         if step.human is None and step.robot is None and step.expect is None:

@@ -7,7 +7,9 @@ Reads `state.extras["bear"]` (testbed/hbkn/bear_mind.py `BearMind.view`):
 - the status (intent / trial behaviours / confused), with a speech bubble while the bear asks
   for more information (UL > U0, or an object it cannot reach);
 - the interest factor of every perceived object and of the human, and the uncertainty level
-  with the threshold U0, over the last minute, as in the paper's Fig. 7 and Fig. 10;
+  with the threshold U0, over the last minute, as in the paper's Fig. 7 and Fig. 10; each
+  object's line in the object's own colour, read from the scene description (`body_colours`:
+  the colour of its largest visual), the human's in HUMAN_COLOUR;
 - the recognised behaviours and the bear's own actions, latest last.
 Buttons send the human's feedback to the bear (`AgentCommand("bear", ...)`): positive,
 negative or right intent for the behaviour chosen in the menu.
@@ -19,22 +21,49 @@ the panel sends only what changed, the plots at most PLOT_HZ times a second.
 from __future__ import annotations
 
 import html
+import math
 import time
 
+from testbed.contract.scene import SceneDescription, VisualShape
 from testbed.hbkn.constants import BEHAVIOURS, CLASSES, U0
 from testbed.viewer.panels import Panel
 from testbed.viewer.state import AgentCommand, ViewState
 
 PLOT_HZ = 4.0
-COLOURS = {"human": "#c05621", "ball": "#d69e2e", "toy_car": "#6b46c1"}
-OTHER_COLOURS = ("#2b6cb0", "#2f855a", "#9b2c2c", "#4a5568")
+HUMAN_COLOUR = "#c05621"  # the human's IF line (her hands and forearms are skin, a poor line colour)
+OTHER_COLOURS = ("#2b6cb0", "#2f855a", "#9b2c2c", "#4a5568")  # a series the scene has no colour for
 STATUS_COLOURS = {"intent": "#2f855a", "trials": "#2b6cb0", "confused": "#c53030", "asking": "#c53030",
                   "waiting": "#4a5568"}
 FEEDBACK = (("Positive", "Pos"), ("Negative", "Neg"), ("Right intent", "HI"))
 
 
-def _colour(name: str, k: int) -> str:
-    return COLOURS.get(name, OTHER_COLOURS[k % len(OTHER_COLOURS)])
+def _colour(name: str, k: int, colours: dict[str, str] | None = None) -> str:
+    if name == "human":
+        return HUMAN_COLOUR
+    return (colours or {}).get(name) or OTHER_COLOURS[k % len(OTHER_COLOURS)]
+
+
+def _volume(shape: VisualShape) -> float:
+    size = shape.size
+    if shape.kind == "box":
+        return size[0] * size[1] * size[2]
+    if shape.kind == "sphere":
+        return 4.0 / 3.0 * math.pi * size[0] ** 3
+    if shape.kind in ("cylinder", "capsule"):
+        return math.pi * size[0] ** 2 * size[1] + (4.0 / 3.0 * math.pi * size[0] ** 3 if shape.kind == "capsule" else 0.0)
+    return abs(size[0] * size[1] * size[2]) if len(size) == 3 else 0.0  # a mesh: its scale
+
+
+def body_colours(description: SceneDescription) -> dict[str, str]:
+    """Each body's colour as the scene shows it (`#rrggbb`): that of its largest visual (the
+    toy car's purple chassis, not its black wheels)."""
+    out = {}
+    for body in description.bodies:
+        shapes = [v for link in body.links for v in link.visuals]
+        if shapes:
+            r, g, b, _ = max(shapes, key=_volume).rgba
+            out[body.name] = "#" + "".join(f"{round(min(max(c, 0.0), 1.0) * 255):02x}" for c in (r, g, b))
+    return out
 
 
 def render_hbkn(net: dict | None, cbkl=(), width: int = 300, height: int = 190) -> str:
@@ -82,8 +111,9 @@ def render_hbkn(net: dict | None, cbkl=(), width: int = 300, height: int = 190) 
 
 
 def render_plot(t, series: dict, title: str, y_max: float = 1.0, threshold: float | None = None,
-                width: int = 300, height: int = 90) -> str:
-    """Line plot (SVG) of named series over time steps t; `threshold` a dashed line."""
+                width: int = 300, height: int = 90, colours: dict[str, str] | None = None) -> str:
+    """Line plot (SVG) of named series over time steps t; `threshold` a dashed line; a series
+    named in `colours` is drawn in its colour (an object's own, `body_colours`)."""
     left, right, top, bottom = 26, 6, 14, 16
     w, h = width - left - right, height - top - bottom
     n = max((len(v) for v in series.values()), default=0)
@@ -100,7 +130,7 @@ def render_plot(t, series: dict, title: str, y_max: float = 1.0, threshold: floa
                      f"fill='#e53e3e'>U0</text>")
     legend_x = left + 4
     for k, (name, values) in enumerate(series.items()):
-        colour = _colour(name, k)
+        colour = _colour(name, k, colours)
         if len(values) >= 2:
             step = w / max(1, n - 1)
             offset = n - len(values)
@@ -157,6 +187,11 @@ class HBKNPanel(Panel):
         self.viewer = viewer
         self.agent = agent
         self._plot_period = 1.0 / PLOT_HZ
+        self.colours: dict[str, str] = {}
+
+    def show_scene(self, description: SceneDescription) -> None:
+        """The objects' colours for the IF plot, from the scene the viewer shows."""
+        self.colours = body_colours(description)
 
     def build(self, gui) -> None:
         self._status = gui.add_html(render_status({}))
@@ -194,7 +229,8 @@ class HBKNPanel(Panel):
         now = time.perf_counter()
         if now - self._plots_at >= self._plot_period:
             history = bear.get("history") or {}
-            plots = (render_plot(history.get("t", []), history.get("if", {}), "Interest factor IF (eq. 1)")
+            plots = (render_plot(history.get("t", []), history.get("if", {}), "Interest factor IF (eq. 1)",
+                                 colours=self.colours)
                      + render_plot(history.get("t", []), {"UL": history.get("ul", [])}, "Uncertainty level UL (eq. 3)",
                                    threshold=bear.get("u0", U0)))
             if plots != self._last["plots"]:

@@ -2,7 +2,7 @@
 
 Nodes are the MDP states, in columns by their distance from the start (the cube stacks by
 height, the coffee states by step), filled by the learned reward (orange above zero, blue
-below, grey without one); an arrow from each state to where its policy's action leads
+below, grey without one: `contract.palette`, as `testbed task diagram` fills them); an arrow from each state to where its policy's action leads
 (a ring for actions that stay, such as stop); the current state ringed in the warning
 yellow, its arrow drawn in yellow too.
 """
@@ -13,6 +13,8 @@ from collections.abc import Sequence
 
 import cv2
 import numpy as np
+
+from testbed.contract.palette import reward_colour
 
 WIDTH, HEIGHT = 420, 260
 RADIUS = 13
@@ -32,17 +34,6 @@ def layout(layers: Sequence[int], width: int = WIDTH, height: int = HEIGHT) -> l
         for i, y in zip(members, ys):
             out[i] = (int(xs[ci] if len(columns) > 1 else width / 2), int(y))
     return out
-
-
-def reward_colour(reward: float | None, scale: float) -> tuple[int, int, int]:
-    """A node's fill: orange for a reward above zero, blue below, by |reward| / scale; grey
-    without one."""
-    if reward is None:
-        return (200, 200, 200)
-    t = float(np.clip(reward / scale, -1.0, 1.0)) if scale > 0 else 0.0
-    white = np.array([235, 235, 235], float)
-    end = np.array([230, 120, 40], float) if t >= 0 else np.array([60, 110, 210], float)
-    return tuple(int(v) for v in white + abs(t) * (end - white))
 
 
 def draw(numbers: Sequence[int], layers: Sequence[int], next_state: Sequence[int], current: int | None,

@@ -2,7 +2,9 @@
 
 Later layers add their own (gesture label, MDP state, HBKN utilities, IF and UL plots) with
 `Viewer.add_panel`: subclass `Panel`, read what you need from `state.extras`, and only send
-to the browser when what you show has changed (the update runs at 30 Hz).
+to the browser when what you show has changed (the update runs at 30 Hz). A panel that
+draws the scene's bodies in their own colours reads them from the scene description, which
+`show_scene` hands every panel (again whenever the scene is rebuilt).
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ import time
 
 import viser
 
+from testbed.contract.scene import SceneDescription
 from testbed.viewer.state import ViewState
 
 WARNING_COLOUR = "#d69e2e"  # the yellow of the corrected command in the IRL paper's Fig. 10
@@ -29,6 +32,9 @@ class Panel:
 
     def update(self, state: ViewState) -> None:  # pragma: no cover - interface
         raise NotImplementedError
+
+    def show_scene(self, description: SceneDescription) -> None:
+        """The scene now shown (its bodies, their visuals and colours); most panels need none of it."""
 
 
 class StatusPanel(Panel):

@@ -56,7 +56,7 @@ def check_port(host: str, port: int) -> None:
         try:
             probe.bind((host, port))
         except OSError as err:
-            raise BadInput("--port", Problem("", f"a free port on {host}", f"{port} ({err.strerror})")) from None
+            raise BadInput("port", Problem("", f"a free port on {host}", f"{port} ({err.strerror})")) from None
 
 
 class Viewer:
@@ -99,6 +99,8 @@ class Viewer:
     def add_panel(self, panel: Panel) -> None:
         with self.server.gui.add_folder(panel.title, order=panel.order):
             panel.build(self.server.gui)
+        if self.mirror is not None:
+            panel.show_scene(self.mirror.description)
         self.panels.append(panel)
 
     def show_scene(self, description: SceneDescription, actions, tasks) -> None:
@@ -110,6 +112,8 @@ class Viewer:
             self.mirror.build()
             self._actions, self._tasks = tuple(actions), tuple(tasks)
             self._state = None
+            for panel in self.panels:
+                panel.show_scene(description)
         if not self.read_only:
             self._action_menu.options = self._actions
             self._action_menu.value = self._actions[0]

@@ -25,7 +25,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
-from testbed.batch.scheduler import make_pool, run_jobs  # noqa: E402
+from testbed.batch.backends import make_pool  # noqa: E402
+from testbed.batch.scheduler import run_jobs  # noqa: E402
 from testbed.machine import describe_machine  # noqa: E402
 from testbed.sweep.grid import plan  # noqa: E402
 from testbed.sweep.job import deterministic  # noqa: E402

@@ -5,6 +5,7 @@
 # confused, it asks again; the human throws (Th): the bear infers "throw the ball to me",
 # throws it, and the human confirms with HI(Th). The learned HBKN(ball) has the CBKL
 # [Po, Tch, Gr, Th] of experiment 2.
+task: bear_play
 name: experiment1_ball
 description: Experiment 1, the ball - Po, trials Tch/Pu/Gr, WB, Th, HI(Th).
 participant: experimenter

@@ -3,6 +3,7 @@
 # push and negative for the grasp, is confused and asks; the human pushes the car (Pu): the
 # bear infers "push the car" and pushes it, and the human confirms with HI(Pu). The learned
 # HBKN(toy car) has the CBKL [WO, Pu] of experiment 2.
+task: bear_play
 name: experiment1_car
 description: Experiment 1, the toy car - WO, trials Pu/Gr, Pu, HI(Pu).
 participant: experimenter

@@ -3,6 +3,7 @@
 # ball, [WO, Pu] for the car). Both IFs rise together, so it is confused about the object, UL
 # rises and it asks. The human throws the ball (Th); Th is only in the ball's CBKL: the bear
 # infers the ball and "throw the ball", and throws it to the human.
+task: bear_play
 name: experiment2_ball
 description: Experiment 2, case 1 - both objects, the human throws, the bear throws the ball.
 participant: experimenter

@@ -1,5 +1,6 @@
 # Table 1, participant P1: (a) the ball, (b) the toy car, (c) both objects (push the ball).
 # Written by tools/make_bear_scenarios.py from testbed/hbkn/table1.json; run with `testbed hbkn scenario`.
+task: bear_play
 name: table1_P1
 description: 'Table 1, participant P1: (a) the ball, (b) the toy car, (c) both objects (push the ball).'
 participant: P1

@@ -1,5 +1,6 @@
 # Table 1, participant P10: (a) the ball, (b) the toy car, (c) both objects (throw the ball).
 # Written by tools/make_bear_scenarios.py from testbed/hbkn/table1.json; run with `testbed hbkn scenario`.
+task: bear_play
 name: table1_P10
 description: 'Table 1, participant P10: (a) the ball, (b) the toy car, (c) both objects (throw the ball).'
 participant: P10

@@ -2,6 +2,7 @@
 
 `tasks/bear_play/scenarios/<name>.yaml`:
 
+    task: bear_play                    # the task whose scene it plays in (its props are the objects)
     name: experiment2_ball             # optional, defaults to the file's stem
     description: Experiment 2, case 1 (Fig. 9 c-e): the human throws, the bear throws the ball.
     participant: demo                  # whose HBKNs the bear loads and saves
@@ -22,7 +23,11 @@
                                        # come between them)
 
 Validated on load like a task file: every problem (an unknown behaviour or object, a malformed
-action, an object not in the trial) is reported at once, naming the file and the field.
+action, an object not in the trial) is reported at once, naming the file, the field and its
+line. A scenario folder tells a bear scenario from an intention scenario by its `trials:`
+(`testbed.tasks.scenario.scenario_kind`); `task:` is resolved as an intention scenario's is
+(`task_of`: the task folder the file lies in first). The schema sits in the HBKN layer, above
+the task files, because a step is one of HBKN's human actions (`hbkn.actions`).
 """
 
 from __future__ import annotations
@@ -38,11 +43,12 @@ from testbed.errors import BadInput, Problem
 from testbed.hbkn.actions import ActionKind, HumanAction, parse_action, parse_sequence
 from testbed.hbkn.constants import BEHAVIOURS
 from testbed.hbkn.store import check_name
-from testbed.tasks.loader import _problem, load_task
+from testbed.tasks.lines import locate
+from testbed.tasks.problems import problem_of
+from testbed.tasks.scenario import task_of
 from testbed.tasks.spec import Task
 
 _STRICT = ConfigDict(extra="forbid", frozen=True)
-TASK = "bear_play"
 
 
 @dataclass(config=_STRICT)
@@ -64,6 +70,7 @@ class TrialFile:
 
 @dataclass(config=_STRICT)
 class BearScenarioFile:
+    task: str
     trials: list[TrialFile]
     participant: str = "default"
     seed: int = 0
@@ -129,7 +136,7 @@ def _read(file: Path) -> dict:
     except yaml.YAMLError as err:
         raise BadInput(file, Problem("", "valid YAML", str(getattr(err, "problem", err)))) from None
     if not isinstance(data, dict):
-        raise BadInput(file, Problem("", "a mapping with participant, seed and trials", type(data).__name__))
+        raise BadInput(file, Problem("", "a mapping with task, participant, seed and trials", type(data).__name__))
     return data
 
 
@@ -175,11 +182,8 @@ def load_bear_scenario(path: str | Path) -> BearScenario:
     try:
         spec = TypeAdapter(BearScenarioFile).validate_python(data)
     except ValidationError as err:
-        raise BadInput(file, [_problem(e) for e in err.errors()]) from None
-    try:
-        task = load_task(TASK)
-    except BadInput as err:
-        raise BadInput(file, Problem("task", f"the {TASK} task loads", err.message)) from None
+        raise BadInput(file, locate(file, [problem_of(e) for e in err.errors()])) from None
+    task = task_of(file, spec.task)
     props = task.prop_names
     problems: list[Problem] = []
     try:
@@ -229,6 +233,6 @@ def load_bear_scenario(path: str | Path) -> BearScenario:
                              e.confirmed, tuple(e.bear) if e.bear is not None else None)
         trials.append(Trial(t.name or f"trial {k + 1}", objects, tuple(steps), expect))
     if problems:
-        raise BadInput(file, problems)
+        raise BadInput(file, locate(file, problems))
     return BearScenario(str(file), spec.name or file.stem, spec.description, spec.participant, spec.seed,
                         learned, tuple(trials), task)
