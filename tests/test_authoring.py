@@ -71,6 +71,16 @@ def test_new_from_a_shipped_task_copies_it_renamed(tmp_path):
 # ----------------------------------------------------------------------------- validate
 
 
+#: The broken task folders that ship beside this file (an empty or missing folder must not pass
+#: as "no cases").
+BROKEN_FOLDERS = {"goal_unreachable", "misspelt_field", "no_way_on", "off_the_table", "perception_disagrees",
+                  "plan_breaks_a_precondition", "scenario_unknown_action"}
+
+
+def test_every_broken_task_ships():
+    assert BROKEN_FOLDERS <= {p.name for p in BROKEN.iterdir() if p.is_dir()}
+
+
 def _cases(stage3: bool):
     for folder in sorted(p for p in BROKEN.iterdir() if p.is_dir()):
         expected = yaml.safe_load((folder / "expected.yaml").read_text())
@@ -250,16 +260,21 @@ def test_the_third_task_is_unlike_the_papers_and_big_enough():
 
 
 def test_the_shipped_compiled_models_are_up_to_date():
-    """What is committed under tasks/*/compiled/ was compiled from what is committed beside it."""
-    from testbed.authoring.compile import compiled_path, inputs_digest, up_to_date
+    """What is committed under tasks/*/compiled/ was compiled from what is committed beside it:
+    the recordings, made in the scene each task builds now."""
+    from testbed.intent.compiled import compiled_path, current
     from testbed.intent.task_model import models_of
     from testbed.tasks.loader import load_task
 
+    checked = 0
     for name in ("coffee_making", "cube_stacking", "table_setting"):
         task = load_task(name)
         for model in models_of(task):
             for demo in model.demonstrations:
                 path = compiled_path(model, demo)
                 assert path.is_file(), path
-                assert up_to_date(path, inputs_digest(task, model, demo, "recorded")), path
+                doc = current(model, demo, "recorded")
+                assert doc is not None and doc["source"] == "recorded" and doc["trials"] == 100, path
+                checked += 1
+    assert checked == 5
 

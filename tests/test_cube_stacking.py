@@ -46,14 +46,17 @@ def test_motion_level_actions_of_table_4_appear_in_order(build_world):
 
 
 def test_impossible_steps_are_refused_clearly(build_world):
+    """An unknown action is the world's to refuse; one the task forbids (red is not on top of
+    the stack) is the intention model's, with the condition of its `when:` that fails."""
+    from testbed.app.rules import with_rules
     from testbed.errors import BadInput
 
-    world = build_world("cube_stacking")
-    for action, fragment in (("remove red", "on top of the stack"), ("fly away", "an action of task")):
+    world = with_rules(build_world("cube_stacking"))
+    for action, fragment in (("remove red", "stack: {top: cube_red}"), ("fly away", "an action of task")):
         try:
-            world.human.start(action)
+            world.perform(action)
         except BadInput as err:
             assert fragment in err.message
         else:  # pragma: no cover - the test fails
             raise AssertionError(f"{action} was accepted")
-    assert not world.human.busy
+    assert not world.human.busy and world.task_state().areas["cube_red"] == "outside"

@@ -16,7 +16,7 @@ from testbed.intent.episodes import Step
 from testbed.intent.scene_reading import SceneReading
 from testbed.intent.state_tracker import StateTracker
 from testbed.intent.suggest import suggest
-from testbed.intent.trained import trained
+from testbed.intent.compiled import learned_policy
 
 COLOURS = ("blue", "green", "red")
 CUBES = {c: f"cube_{c}" for c in COLOURS}
@@ -101,7 +101,7 @@ def test_the_tracker_gives_back_the_performed_steps():
 def test_fig10_suggestions_survive_misread_frames(seed):
     """Each frame misread at 15 % as a random other stack: the same steps, the same Fig. 10
     suggestions (place blue, place green, remove red (correction), place green, place red, stop)."""
-    model = trained(stacking(), source="symbolic").model
+    model = learned_policy(stacking(), "irl", source="symbolic")
     states = list(range(len(STACKS)))
 
     def wrong(rng, t):

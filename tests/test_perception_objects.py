@@ -56,9 +56,9 @@ def test_stack_order_through_a_run_with_a_wrong_step(stacking):
 
 
 def test_cup_content_and_the_held_prop_through_coffee_making(coffee):
-    assert _share(coffee, lambda o, t: o.objects.cup_content == t.contents["cup"]) >= 0.97
+    assert _share(coffee, lambda o, t: o.objects.contents.get("cup") == t.contents["cup"]) >= 0.97
     assert _share(coffee, lambda o, t: o.objects.held == t.held["hand_right"]) >= 0.9
-    contents = [o.objects.cup_content for o, _ in coffee]
+    contents = [o.objects.contents.get("cup") for o, _ in coffee]
     first = {c: contents.index(c) for c in ("empty", "coffee_powder", "water_coffee")}
     assert first["empty"] < first["coffee_powder"] < first["water_coffee"]
     held = {o.objects.held for o, _ in coffee}

@@ -106,11 +106,13 @@ def test_a_fourth_yellow_cube_from_yaml_alone_gives_65_ordered_stacks(tmp_path):
     assert model.task.n_states == 65 == 1 + 4 + 12 + 24 + 24
     assert [sizes.count(k) for k in range(5)] == [1, 4, 12, 24, 24]
     assert [model.task.states[g].name for g in model.task.goal] == ["blue, green, red, yellow"]
-    from testbed.intent.trained import trained
+    from testbed.intent.compiled import learned_policy
 
-    learned = trained(model, source="symbolic")
-    assert learned.model.method == "irl" and learned.model.irl.demonstrated_is_optimal
-    policy = learned.model.policy_names()
+    learned = learned_policy(model)  # compiled into the copy's folder (nothing recorded there: symbolic)
+    assert learned.source == "symbolic" and learned.path == path.parent / "compiled" / "blue_green_red.json"
+    assert learned.path.is_file() and learned.trials == 100
+    assert learned.method == "irl" and learned.demonstrated_is_optimal
+    policy = learned.policy_names()
     by_name = {s.name: policy[i] for i, s in enumerate(model.task.states)}
     assert [by_name[k] for k in ("empty", "blue", "blue, green", "blue, green, red", "blue, green, red, yellow")] \
         == ["place blue", "place green", "place red", "place yellow", "stop"]
@@ -150,7 +152,7 @@ def test_the_human_stacks_a_fourth_cube_in_the_scene_and_perception_reads_it(tmp
         assert run.world.task_state().stack == ("cube_blue", "cube_green", "cube_red", "cube_yellow")
         watch = intent.active
         truth = watch.tracker.encoder.encode(reading_from_truth(run.world))
-    model = watch.trained.task_model
+    model = watch.learned.task_model
     assert said == ["place blue", "place green", "place red", "place yellow", "stop"]
     assert watch.tracker.state == truth == model.task.state_index("blue, green, red, yellow")
     assert [model.task.actions[s.action].name for s in watch.tracker.steps] == [

@@ -12,7 +12,7 @@ import yaml
 from testbed.errors import BadInput
 from testbed.tasks.loader import available_tasks, load_task
 
-SHIPPED = ["bear_play", "coffee_making", "cube_stacking", "tabletop"]
+SHIPPED = ["bear_play", "coffee_making", "cube_stacking", "milk_tea", "table_setting", "tabletop", "two_cups"]
 
 
 def test_every_shipped_task_is_listed_and_loads():
@@ -133,7 +133,7 @@ def test_include_cycle_and_unknown_include(tmp_path, monkeypatch):
 def test_unknown_task_name_lists_the_tasks():
     with pytest.raises(BadInput) as err:
         load_task("no_such_task")
-    assert "cube_stacking" in err.value.message and "--task" in err.value.message
+    assert "cube_stacking" in err.value.message and err.value.source == "name_or_path"
 
 
 def test_cli_reports_a_bad_task_file_with_exit_2_and_no_traceback(task_copy, tmp_path):

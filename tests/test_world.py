@@ -34,7 +34,9 @@ def test_the_scene_description_names_its_ground_and_every_shown_body(build_world
 
 
 def test_fixed_physics_rate_and_queued_commands(build_world):
-    world = build_world("cube_stacking")
+    from testbed.app.rules import with_rules
+
+    world = with_rules(build_world("cube_stacking"))  # the task's model decides what is allowed
     world.submit(HumanAction("place blue"))
     with pytest.raises(BadInput, match="place nothing"):
         world.submit(HumanAction("place nothing"))  # unknown: refused at once
@@ -44,7 +46,7 @@ def test_fixed_physics_rate_and_queued_commands(build_world):
     assert ("started", "place blue") in [(e.kind, e.message) for e in world.events]
     world.run_until_idle()
     refused = [e.message for e in world.events if e.kind == "refused"]
-    assert len(refused) == 1 and "outside the stack" in refused[0]
+    assert len(refused) == 1 and "stack: {lacks: cube_blue}" in refused[0]
     assert world.task_state().stack == ("cube_blue",)
 
 

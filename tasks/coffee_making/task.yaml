@@ -10,6 +10,14 @@ places:
   cup_spot: [-0.08, -0.12]
 camera: {target: [0.0, 0.0], distance: 1.6, fov: 53, width: 256, height: 256, rate_hz: 10}
 robot: {model: franka_panda/panda.urdf, base: [0.0, 0.40], yaw: -90}
+# What the cup can hold (Fig. 7's cup attributes), each in the colour the camera sees it in:
+# the pot pours water, the can gives coffee powder, and the two in the cup give coffee.
+substances:
+  water: {colour: [0.55, 0.76, 0.96], form: liquid}
+  coffee_powder: {colour: [0.28, 0.16, 0.08], form: solid}
+  water_coffee: {colour: [0.55, 0.32, 0.16], form: liquid}
+mixtures:
+  - {of: [water, coffee_powder], gives: water_coffee}
 props:
   - {name: pot, model: pot.urdf, position: [-0.56, -0.20], yaw: 90, supplies: water}
   - {name: coffee_can, model: coffee_can.urdf, position: [-0.56, 0.08], supplies: coffee_powder}

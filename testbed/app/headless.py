@@ -9,6 +9,7 @@ perception sees the result.
 from __future__ import annotations
 
 from testbed.app.loop import LOOP_HZ, Agent, step_world
+from testbed.app.rules import with_rules
 from testbed.errors import BadInput
 from testbed.sim.world import PHYSICS_HZ, HumanAction, RobotAssist, World
 from testbed.tasks.spec import Task
@@ -21,7 +22,7 @@ TICK_STEPS = int(round(PHYSICS_HZ / LOOP_HZ))
 
 class Headless:
     def __init__(self, task: Task, seed: int, agents: list[Agent]):
-        self.world = World.build(task, seed=seed)
+        self.world = with_rules(World.build(task, seed=seed))
         self.agents = list(agents)
         self._steps = 0
         for agent in self.agents:
@@ -54,7 +55,8 @@ class Headless:
                 settle: float = SETTLE_SECONDS) -> None:
         """Do one command (a human action's name, or a robot assist) and wait for the scene.
 
-        BadInput if the world refuses it (an action whose precondition does not hold)."""
+        BadInput if it is refused: an action the task's models do not allow now (`rules.py`),
+        or one that is physically impossible."""
         world = self.world
         if isinstance(command, str):
             command = HumanAction(command)

@@ -25,15 +25,14 @@ from testbed.intent.scene_reading import SceneReading
 from testbed.intent.state_tracker import StateTracker
 from testbed.intent.suggest import Suggestion, suggest
 from testbed.intent.task_model import TaskModel, models_of
-from testbed.intent.trained import TrainedModel, trained
+from testbed.intent.compiled import LearnedPolicy, learned_policy
 from testbed.sim.world import RobotAssist, World
-from testbed.tasks.spec import CONTENTS
 from testbed.viewer.state import SuggestionView
 
 
 @dataclass
 class _Watch:
-    trained: TrainedModel
+    learned: LearnedPolicy
     tracker: StateTracker
     changed_at: float = -1.0
 
@@ -49,6 +48,7 @@ class ReadingNoise:
     stackables: tuple[str, ...] = ()
     containers: tuple[str, ...] = ()
     located: tuple[str, ...] = ()
+    contents: tuple[str, ...] = ("empty",)  # what a container can hold: empty and the task's substances
     corrupted: int = 0
     rng: np.random.Generator = field(init=False, repr=False)
 
@@ -57,8 +57,9 @@ class ReadingNoise:
             raise ValueError(f"noise rate {self.rate} not in [0, 1]")
         self.rng = np.random.default_rng(self.seed)
 
-    def watch(self, models: tuple[TaskModel, ...]) -> None:
-        """Garble what these models read."""
+    def watch(self, models: tuple[TaskModel, ...], contents: tuple[str, ...] = ("empty",)) -> None:
+        """Garble what these models read; a garbled container holds one of `contents`."""
+        self.contents = contents
         self.stackables = tuple(sorted({m for model in models for f in model.features for m in f.members}))
         self.containers = tuple(sorted({f.of for model in models for f in model.features if f.kind == "content"}))
         self.located = tuple(sorted({f.of for model in models for f in model.features if f.kind == "area"}))
@@ -72,7 +73,7 @@ class ReadingNoise:
         k = int(self.rng.integers(0, len(cubes) + 1)) if cubes else 0
         stack = tuple(self.rng.permutation(cubes)[:k]) if cubes else reading.stack
         held = [None, *props][int(self.rng.integers(0, len(props) + 1))]
-        content = CONTENTS[int(self.rng.integers(0, len(CONTENTS)))]
+        content = self.contents[int(self.rng.integers(0, len(self.contents)))]
         areas = dict(reading.areas)
         for prop in self.located:
             if prop in areas:
@@ -102,10 +103,10 @@ class IntentAgent(Agent):
         if self.models is not None:
             declared = tuple(m for m in declared if m.name in self.models)
         if self.noise is not None:
-            self.noise.watch(declared)
+            self.noise.watch(declared, world.task.substances.contents)
         self.watches = []
-        for model in declared:
-            learned = trained(model, self.method)
+        for model in declared:  # each model's compiled policy (compiled first where stale)
+            learned = learned_policy(model, self.method)
             self.watches.append(_Watch(learned, StateTracker(model.encoder(learned.demonstration.name))))
         self._proposed_for = None
 
@@ -133,15 +134,15 @@ class IntentAgent(Agent):
         watch = self.active
         if watch is None:
             return None
-        model = watch.trained.model
-        return suggest(model.task, model.policy, watch.tracker.state, watch.tracker.last_step)
+        learned = watch.learned
+        return suggest(learned.task, learned.policy, watch.tracker.state, watch.tracker.last_step)
 
     def suggestion(self) -> SuggestionView | None:
         watch, s = self.active, self.current()
         if s is None:
             return None
-        model = watch.trained.model
-        source = f"{model.method} policy · {model.task.name} · state {model.task.states[s.state].number}"
+        learned = watch.learned
+        source = f"{learned.method} policy · {learned.task.name} · state {learned.task.states[s.state].number}"
         if s.off_plan:
             source = f"your last step left the plan (the plan was: {s.expected}) · " + source
         return SuggestionView(s.text, s.off_plan, source)
@@ -152,7 +153,7 @@ class IntentAgent(Agent):
         if s is None or world is None or world.robot is None or world.robot.busy:
             return None
         action = world.task.actions.get(s.action_name)
-        key = (watch.trained.name, s.state, len(watch.tracker.steps))
+        key = (watch.learned.name, s.state, len(watch.tracker.steps))
         if action is None or not action.assist or key == self._proposed_for:
             return None
         self._proposed_for = key
@@ -162,17 +163,17 @@ class IntentAgent(Agent):
         watch = self.active
         if watch is None:
             return {}
-        model, tracker = watch.trained.model, watch.tracker
-        task = model.task
-        reward = model.irl.reward if model.irl is not None else None
+        learned, tracker = watch.learned, watch.tracker
+        task = learned.task
+        reward = learned.reward
         return {"intent": {
-            "model": watch.trained.task_model.name, "demonstration": watch.trained.demonstration.name,
-            "task": task.name, "method": model.method,
-            "source": watch.trained.source, "trials": watch.trained.trials,
+            "model": learned.task_model.name, "demonstration": learned.demonstration.name,
+            "task": task.name, "method": learned.method,
+            "source": learned.source, "trials": learned.trials,
             "state": tracker.state, "states": [f"{st.number}: {st.name}" for st in task.states],
             "numbers": [st.number for st in task.states],
-            "policy": task.action_names(model.policy),
-            "next": task.successor[np.arange(task.n_states), model.policy].tolist(),
+            "policy": task.action_names(learned.policy),
+            "next": task.successor[np.arange(task.n_states), learned.policy].tolist(),
             "layers": task.depths().tolist(),
             "reward": None if reward is None else [float(r) for r in np.asarray(reward).ravel()],
             "steps": [[st.state, task.actions[st.action].name, st.next_state] for st in tracker.steps[-6:]],

@@ -13,7 +13,9 @@ import time
 from dataclasses import dataclass, field
 
 from testbed.contract.camera import CameraFrame
+from testbed.app.rules import with_rules
 from testbed.errors import BadInput
+from testbed.intent.scenario_steps import check_scenario
 from testbed.sim.world import PHYSICS_HZ, HumanAction, RobotAssist, World
 from testbed.tasks.loader import available_tasks, load_task
 from testbed.tasks.scenario import Scenario
@@ -121,6 +123,8 @@ class App:
         self._remainder = 0.0
         self._step_once = False
         self._script_done_at: float | None = None
+        if scenario is not None:
+            check_scenario(scenario)  # a step the task's models forbid: refused before anything runs
         self._load(task)
 
     # ------------------------------------------------------------------ world lifecycle
@@ -130,7 +134,7 @@ class App:
             self.world.close()
         scripted = self.scenario is not None and task in (self.scenario.task.name, self.scenario.task.path)
         spec = self.scenario.task if scripted else load_task(task)
-        self.world = World.build(spec, seed=self.seed)
+        self.world = with_rules(World.build(spec, seed=self.seed))
         self.task_name = spec.name
         self._task_file = spec.path  # a reset reloads the file, wherever it is
         self._cursor = 0

@@ -15,19 +15,23 @@ from testbed.perception.objects import ObjectLayer
 from testbed.perception.observation import Observation, Perception
 from testbed.perception.pipeline import GestureReader
 from testbed.sim.world import World
+from testbed.tasks.motions import motion
 from testbed.tasks.spec import Task
-from testbed.training.object_data import appearance_for, scene_geometry
+from testbed.app.appearance import appearance_for, scene_geometry
 
 
-def grasp_hints(task: Task) -> dict[str, str]:
-    """The IRL paper's Table 1 read as which prop each gesture holds: the gesture a task's
-    grasping actions close the hand into, where only one prop is grasped with it (Hold: the
-    cup, GripTrans: the pot, Spoon: the spoon; the cubes' Grip says nothing)."""
-    props: dict[str, set[str]] = {}
+def grasp_hints(task: Task) -> dict[str, tuple[str, ...]]:
+    """The IRL paper's Table 1 read as which props each gesture takes: the props a task's
+    taking actions (grasp, stack, unstack: their motion's `takes`) close the hand on with it
+    (Hold: the cup, GripTrans: the pot, Spoon: the spoon; a teapot and a jug share GripTrans;
+    the cubes' actions name no gesture and say nothing)."""
+    props: dict[str, list[str]] = {}
     for action in task.actions.values():
-        if action.motion in ("grasp", "stack", "unstack") and action.gesture and action.target:
-            props.setdefault(action.gesture, set()).add(action.target)
-    return {gesture: next(iter(held)) for gesture, held in props.items() if len(held) == 1}
+        if motion(action.motion).takes and action.gesture and action.target:
+            held = props.setdefault(action.gesture, [])
+            if action.target not in held:
+                held.append(action.target)
+    return {gesture: tuple(held) for gesture, held in props.items()}
 
 
 class PerceptionAgent(Agent):

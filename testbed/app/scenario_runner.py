@@ -22,6 +22,7 @@ from testbed.app.perception_agent import PerceptionAgent
 from testbed.app.readings import reading_from_truth
 from testbed.app.suggestion_log import SuggestionLog
 from testbed.errors import BadInput
+from testbed.intent.scenario_steps import check_scenario
 from testbed.sim.world import RobotAssist
 from testbed.tasks.scenario import Scenario
 
@@ -94,6 +95,8 @@ def _states(intent: IntentAgent, world) -> tuple[str | None, str | None]:
 
 def run_scenario(scenario: Scenario, method: str = "irl", noise: float = 0.0, noise_seed: int = 0,
                  perception: PerceptionAgent | None = None, on_step=None) -> ScenarioResult:
+    """Run the scenario (BadInput before anything runs if a model forbids one of its steps)."""
+    check_scenario(scenario)
     started = time.perf_counter()
     perception = perception or PerceptionAgent()
     intent = IntentAgent(perception, method, ReadingNoise(noise, noise_seed) if noise > 0 else None)

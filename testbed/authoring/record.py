@@ -15,8 +15,10 @@ Files, per demonstration, in the model's task folder:
   gzipped without a time stamp, so the same seed gives the same file byte for byte, however
   many workers recorded it.
 A trial already on file is kept if it was recorded from the same scene (`digest.scene_digest`),
-seed, camera rate and actions; only the others are recorded. Only task files and seeds travel to
-the workers (each builds its own scene), never live objects.
+seed, camera rate and actions; only the others are recorded. The trials run on a pool of
+`testbed.batch` (this process, worker processes or Ray), as a sweep's jobs do: only task files
+and seeds travel to the workers (each builds its own scene), never live objects, and a trial
+that fails (raises, or its worker dies twice) is reported, not fatal.
 """
 
 from __future__ import annotations
@@ -26,13 +28,15 @@ import functools
 import gzip
 import io
 import json
-import multiprocessing
 import time
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from testbed.authoring.digest import scene_digest
+from testbed.tasks.digest import scene_digest
+from testbed.batch.local import SerialPool
+from testbed.batch.pool import Pool
+from testbed.batch.scheduler import run_jobs
 from testbed.errors import BadInput, Problem
 from testbed.intent.demonstrator import demonstrate
 from testbed.intent.task_model import TaskModel
@@ -127,14 +131,14 @@ def write_final(path: Path, lines: Iterable[dict]) -> None:
     tmp.replace(path)
 
 
-def record(jobs: list[TrialJob], final: Path, workers: int = 1, force: bool = False,
-           progress: Callable[[int, int, int], None] | None = None,
-           run: Callable[[Callable, list, int], Iterator] | None = None) -> RecordResult:
+def record(jobs: list[TrialJob], final: Path, pool: Callable[[], Pool] = SerialPool, force: bool = False,
+           progress: Callable[[int, int, int], None] | None = None) -> RecordResult:
     """Record the jobs of one demonstration into `final`, keeping the trials already there.
 
-    `progress(done, failed, total)` is called as trials finish; `run(fn, jobs, workers)`
-    maps the worker over the jobs (default: `run_in_processes`). A recording with trials the
-    jobs do not have (more of them) is kept unless `force`: nothing recorded is lost silently.
+    `pool()` makes the pool the trials run on (`testbed.batch.backends.make_pool`; default this
+    process), only when there is something to record; `progress(done, failed, total)` is
+    called as trials finish. A recording with trials the jobs do not have (more of them) is
+    kept unless `force`: nothing recorded is lost silently.
     """
     started = time.perf_counter()
     name = jobs[0].demonstration if jobs else final.name
@@ -144,8 +148,8 @@ def record(jobs: list[TrialJob], final: Path, workers: int = 1, force: bool = Fa
     planned = {j.trial for j in jobs}
     extra = sorted(t for t in existing if t not in planned)
     if extra and not force:
-        raise BadInput(final, Problem("", f"a recording of the {len(jobs)} planned trials (pass --force to "
-                                          f"replace it, or --out to record elsewhere)",
+        raise BadInput(final, Problem("", f"a recording of the {len(jobs)} planned trials (pass `force` to "
+                                          f"replace it, or another `final` to record elsewhere)",
                                       f"{len(existing)} trials on file, {len(extra)} beyond them"))
     done = {j.trial: existing[j.trial] for j in jobs if j.trial in existing and j.matches(existing[j.trial])}
     if force:
@@ -158,15 +162,15 @@ def record(jobs: list[TrialJob], final: Path, workers: int = 1, force: bool = Fa
     final.parent.mkdir(parents=True, exist_ok=True)
     if force or not partial.exists():
         partial.write_text("".join(json.dumps(done[t], separators=(",", ":")) + "\n" for t in sorted(done)))
-    mapper = run or run_in_processes
     if progress is not None:
         progress(len(done), 0, len(jobs))
     with partial.open("a") as out:
-        for job, outcome in mapper(record_trial_safely, todo, workers):
-            if isinstance(outcome, str):
-                result.failed.append((job.trial, outcome))
+        for outcome in run_jobs(pool(), record_trial, todo):
+            job = outcome.job
+            if not outcome.ok:
+                result.failed.append((job.trial, outcome.error))
             else:
-                line, sim_s = outcome
+                line, sim_s = outcome.value
                 out.write(json.dumps(line, separators=(",", ":")) + "\n")
                 out.flush()
                 done[job.trial] = line
@@ -184,16 +188,9 @@ def record(jobs: list[TrialJob], final: Path, workers: int = 1, force: bool = Fa
 # ------------------------------------------------------------------------------ workers
 
 
-def record_trial_safely(job: TrialJob) -> tuple[TrialJob, tuple[dict, float] | str]:
-    """A worker's job: the trial's line, or what went wrong (the run goes on without it)."""
-    try:
-        return job, record_trial(job)
-    except Exception as err:  # noqa: BLE001 - one trial's failure is reported, not fatal
-        return job, f"{type(err).__name__}: {err}"
-
-
 def record_trial(job: TrialJob) -> tuple[dict, float]:
-    """One trial in a fresh world of its own: (the JSON line to store, simulated seconds)."""
+    """A worker's job, one trial in a fresh world of its own: (the JSON line to store,
+    simulated seconds). What it raises is the trial's failure (the pool reports it)."""
     from testbed.app.headless import Headless
     from testbed.app.loop import Agent
     from testbed.app.perception_agent import PerceptionAgent
@@ -233,12 +230,3 @@ def _reader():
     torch.set_num_threads(1)
     return GestureReader.from_weights()
 
-
-def run_in_processes(fn: Callable, jobs: list, workers: int) -> Iterator:
-    """`fn` over `jobs`, in this process (workers <= 1) or in spawned worker processes,
-    results as they finish."""
-    if workers <= 1 or len(jobs) <= 1:
-        yield from map(fn, jobs)
-        return
-    with multiprocessing.get_context("spawn").Pool(min(workers, len(jobs))) as pool:
-        yield from pool.imap_unordered(fn, jobs)

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import argparse
 
-from testbed.cli._common import add_json, add_task, emit, output_dir, write_png
+from testbed.cli._common import add_json, add_task, emit, output_dir
+from testbed.contract.png import write_png
 from testbed.errors import EXIT_OK, BadInput, Problem
 from testbed.sim.world import World
 from testbed.tasks.loader import load_task
@@ -35,7 +36,9 @@ def run(args: argparse.Namespace) -> int:
     names = parse_actions(args.actions, task.actions)
     out = output_dir(args.out)
     frames, done = [], []
-    with World.build(task, seed=args.seed) as world:
+    from testbed.app.rules import with_rules
+
+    with with_rules(World.build(task, seed=args.seed)) as world:
         first = out / "00_start.png"
         write_png(first, world.render().rgb)
         frames.append(str(first))

@@ -17,8 +17,8 @@ import argparse
 import sys
 from pathlib import Path
 
-from testbed.batch.scheduler import BACKENDS
-from testbed.cli._common import emit, output_file
+from testbed.batch.backends import BACKENDS
+from testbed.cli._common import emit, flag_aliases, output_file
 from testbed.errors import EXIT_CHECK_FAILED, EXIT_OK, BadInput, Problem
 
 
@@ -28,14 +28,15 @@ def register(subparsers) -> None:
     sub.required = True
 
     p = sub.add_parser("new", help="scaffold a task folder (or copy a shipped task) that validates")
-    p.add_argument("name", help="the new task's name (lower case, digits, _)")
+    p.add_argument("name", metavar="NAME", help="the new task's name (lower case, digits, _)")
     p.add_argument("--from", dest="source", default=None, help="copy this task instead of the template")
     p.add_argument("--dir", type=Path, default=None, help="where to put the folder (default: the tasks folder)")
     _json(p)
     p.set_defaults(func=_new)
+    flag_aliases(p, folder="dir", name_or_path="source")
 
     p = sub.add_parser("validate", help="check the file, the model and (--physical) the scene")
-    p.add_argument("path", help="a task name, folder or file")
+    p.add_argument("path", metavar="PATH", help="a task name, folder or file")
     p.add_argument("--physical", action="store_true", help="also perform each demonstration's plan in the scene")
     p.add_argument("--trials", type=int, default=1, help="times each plan is performed (--physical; default 1)")
     p.add_argument("--seed", type=int, default=0, help="trial k's world is seeded seed + k (default 0)")
@@ -46,9 +47,10 @@ def register(subparsers) -> None:
                    help="where mismatching frames go (default: the task folder's validate/)")
     _json(p)
     p.set_defaults(func=_validate)
+    flag_aliases(p, workers="jobs", demonstrations="demonstration", name_or_path="path")
 
     p = sub.add_parser("record", help="record the demonstrations in the scene, through perception")
-    p.add_argument("path", help="a task name, folder or file")
+    p.add_argument("path", metavar="PATH", help="a task name, folder or file")
     p.add_argument("--trials", type=int, default=None, help="trials per demonstration (default: the model's, 100)")
     p.add_argument("--jobs", type=int, default=None,
                    help="trials side by side in worker processes (default 1; with ray: the cluster's CPUs)")
@@ -64,27 +66,30 @@ def register(subparsers) -> None:
     p.add_argument("--force", action="store_true", help="record every trial again, replacing what is on file")
     _json(p)
     p.set_defaults(func=_record)
+    flag_aliases(p, workers="jobs", address="ray_address", final="out", name_or_path="path")
 
     p = sub.add_parser("compile", help="learn the IRL and frequency models; write them beside the task")
-    p.add_argument("path", help="a task name, folder or file")
+    p.add_argument("path", metavar="PATH", help="a task name, folder or file")
     p.add_argument("--source", choices=("auto", "recorded", "symbolic"), default="auto",
                    help="learn from the recordings (auto: where they exist) or the symbolic demonstrator")
     p.add_argument("--demonstration", action="append", default=None, help="compile only this one (repeatable)")
     p.add_argument("--force", action="store_true", help="compile even where the model is up to date")
     _json(p)
     p.set_defaults(func=_compile)
+    flag_aliases(p, demonstrations="demonstration", name_or_path="path")
 
     p = sub.add_parser("diagram", help="draw the state diagram, IRL and frequency side by side")
-    p.add_argument("path", help="a task name, folder or file")
+    p.add_argument("path", metavar="PATH", help="a task name, folder or file")
     p.add_argument("--out", required=True, type=Path, help="FILE.svg or FILE.png")
     p.add_argument("--demonstration", default=None, help="which demonstration (default: the model's learn_from)")
     p.add_argument("--model", default=None, help="which model (default: the first)")
     p.add_argument("--source", choices=("auto", "recorded", "symbolic"), default="auto")
     _json(p)
     p.set_defaults(func=_diagram)
+    flag_aliases(p, name_or_path="path")
 
     p = sub.add_parser("preview", help="render the scene from the overhead camera; --view serves it")
-    p.add_argument("path", help="a task name, folder or file")
+    p.add_argument("path", metavar="PATH", help="a task name, folder or file")
     p.add_argument("--out", default=None, help="the PNG to write (default: <task>_preview.png here)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--view", action="store_true",
@@ -94,6 +99,7 @@ def register(subparsers) -> None:
     p.add_argument("--steps", type=int, default=None, help="with --view: exit after this many physics steps")
     _json(p)
     p.set_defaults(func=_preview)
+    flag_aliases(p, name_or_path="path")
 
 
 def _json(p) -> None:
@@ -139,7 +145,7 @@ def _record(args: argparse.Namespace) -> int:
         _positive(args.trials, "--trials")
     if args.out is not None and args.out.exists() and not args.out.is_dir():
         raise BadInput("--out", Problem("", "a folder", f"{args.out} is a file"))
-    run, workers = _record_backend(args)
+    pool, workers = _record_backend(args)
     task = load_task(args.path)
     models = models_of(task)
     wanted = [(m, d) for m in models for d in m.demonstrations
@@ -158,7 +164,7 @@ def _record(args: argparse.Namespace) -> int:
                 bar.n = done
                 bar.set_postfix(failed=failed, left=total - done - failed)
                 bar.refresh()
-            results.append(record(jobs, final, workers, args.force, progress, run))
+            results.append(record(jobs, final, pool, args.force, progress))
     failed = sum(len(r.failed) for r in results)
     lines = []
     for r in results:
@@ -174,20 +180,20 @@ def _record(args: argparse.Namespace) -> int:
 
 
 def _record_backend(args: argparse.Namespace):
-    """`record`'s executor and worker count: its own processes by default, else a backend of
-    testbed.batch (the same as `testbed sweep`'s; a Ray address is checked at once)."""
+    """`record`'s pool (a maker of one, per demonstration) and worker count: a backend of
+    testbed.batch, the same as `testbed sweep`'s (default: this process, or --jobs worker
+    processes); a Ray address is checked at once."""
     if args.ray_address is not None and args.backend != "ray":
         raise BadInput("--ray-address", Problem("", "--backend ray with it", f"--backend {args.backend}"))
-    if args.backend is None:
-        return None, args.jobs or 1
-    from testbed.batch.scheduler import record_runner
+    from testbed.batch.backends import make_pool
 
+    backend = args.backend or ("processes" if (args.jobs or 1) > 1 else "serial")
     if args.ray_address is not None:
         from testbed.batch.ray_pool import check_address
 
         check_address(args.ray_address)
-    workers = args.jobs or (0 if args.backend == "ray" else 1)  # 0: one per CPU of the cluster
-    return record_runner(args.backend, args.ray_address), workers
+    workers = args.jobs or (0 if backend == "ray" else 1)  # 0: one per CPU of the cluster
+    return (lambda: make_pool(backend, workers or None, None, args.ray_address)), workers
 
 
 def _compile(args: argparse.Namespace) -> int:
@@ -208,18 +214,17 @@ def _compile(args: argparse.Namespace) -> int:
 
 
 def _diagram(args: argparse.Namespace) -> int:
-    import json
-
-    from testbed.authoring.compile import compile_demonstration
     from testbed.authoring.diagram import write
+    from testbed.intent.compiled import compile_demonstration
     from testbed.intent.task_model import model_of
     from testbed.tasks.loader import load_task
 
     task = load_task(args.path)
     model = model_of(task, args.model)
     name = model.demonstration(args.demonstration).name
-    result = compile_demonstration(task, model, name, args.source)
-    doc = json.loads(result.path.read_text())
+    # the compiled model, compiled first where stale; another source than the task's own is
+    # drawn without replacing what `task compile` wrote
+    result, doc = compile_demonstration(model, name, args.source, write=args.source == "auto")
     out = write(doc, args.out)
     emit(args, {"task": task.name, "model": model.name, "demonstration": name, "out": str(out),
                 "compiled": result.to_dict()},
@@ -229,7 +234,7 @@ def _diagram(args: argparse.Namespace) -> int:
 
 
 def _preview(args: argparse.Namespace) -> int:
-    from testbed.cli._common import write_png
+    from testbed.contract.png import write_png
     from testbed.sim.world import World
     from testbed.tasks.loader import load_task
 

@@ -19,6 +19,7 @@ Modules, one job each:
   enumerated with arrays), `symbolic` (the compiled task: preconditions, effects, goal,
   default policy, wording), `encoders` (reading -> state), `state_tracker` (frames -> steps);
 - `demonstrator`: the seeded demonstrator that plays a demonstration's plan and imperfections;
-  `recorded`: the demonstrations recorded in the scene; `trained`: models learned from them;
+  `recorded`: the demonstrations recorded in the scene; `compiled`: the one learning path (a
+  demonstration's model compiled to its task folder, read back by everything that suggests);
 - `random_mdp`: seeded random sparse MDPs for tests and benchmarks.
 """

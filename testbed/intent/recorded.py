@@ -28,6 +28,7 @@ class RecordedTrial:
     seed: int
     actions: tuple[str, ...]
     readings: tuple[SceneReading, ...]
+    scene: str | None = None  # the scene it was recorded in (`tasks.digest.scene_digest`, 16 hex digits)
 
 
 def load_trials(path: Path) -> list[RecordedTrial]:
@@ -44,7 +45,8 @@ def load_trials(path: Path) -> list[RecordedTrial]:
                 try:
                     d = json.loads(line)
                     out.append(RecordedTrial(int(d["trial"]), int(d["seed"]), tuple(d["actions"]),
-                                             tuple(SceneReading.from_dict(r, f"{path}:{n}") for r in d["readings"])))
+                                             tuple(SceneReading.from_dict(r, f"{path}:{n}") for r in d["readings"]),
+                                             d.get("scene")))
                 except (KeyError, TypeError, ValueError) as err:
                     raise BadInput(f"{path}:{n}", Problem("", "one recorded trial as JSON", repr(err))) from None
     except (OSError, EOFError) as err:  # a truncated or non-gzip file

@@ -20,7 +20,7 @@ compiles every model a task declares (its own and its includes').
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
 from types import MappingProxyType
@@ -45,7 +45,8 @@ from testbed.intent.mdp import Action, State
 from testbed.intent.state_space import MAX_STATES, CompiledAction, StateSpace, enumerate_states, reorder
 from testbed.intent.symbolic import SymbolicTask
 from testbed.tasks.lines import locate
-from testbed.tasks.spec import CONTENTS, DeclaredModel, FeatureSpec, Task
+from testbed.tasks.motions import MOTIONS, motion
+from testbed.tasks.spec import DeclaredModel, FeatureSpec, Task
 from testbed.tasks.spec import Action as TaskAction
 
 #: The most states a message lists by name.
@@ -91,6 +92,8 @@ class TaskModel:
     settings: LearningSettings
     cues: tuple[Cue, ...]
     keep: tuple[str, ...]  # props whose positions the cues and places need (besides the held one)
+    preconditions: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)  # action -> its when:, as written
+    files: tuple[Path, ...] = ()  # the task files it was compiled from: the declaring file and its includes
 
     @property
     def folder(self) -> Path:
@@ -114,6 +117,23 @@ class TaskModel:
     def _index(self) -> Mapping[int, int]:
         return MappingProxyType(self.space.index())
 
+    def refusal(self, state: int, action: str) -> Problem | None:
+        """Why the model does not allow `action` in `state` (None where it does): the
+        conditions of the action's `when:` that the state does not meet, as the file wrote them."""
+        a = self.task.action_index(action)
+        if self.task.successor[state, a] >= 0:
+            return None
+        codes = self.space.codes[state]
+        by_name = {f.name: i for i, f in enumerate(self.features)}
+        failed = []
+        for key, condition in self.preconditions.get(action, {}).items():
+            f = by_name[key]
+            if not self.features[f].condition(condition, key, lambda problem: None)[codes[f]]:
+                failed.append(f"{key}: {_written(condition)}")
+        st = self.task.states[state]
+        return Problem("when", f"{'; '.join(failed) or 'its precondition'} (what model {self.name}'s when: asks "
+                       f"of {action!r})", f"state {st.number} ({st.name})")
+
     def values(self, state: int) -> dict[str, Any]:
         """A state's feature values by name (stacks as tuples of props)."""
         return {f.name: f.values[c] for f, c in zip(self.features, self.space.codes[state].tolist())}
@@ -121,6 +141,15 @@ class TaskModel:
     def data_path(self, demonstration: str | None = None) -> Path:
         """Where a demonstration's recorded trials are kept."""
         return self.folder / "demonstrations" / f"{self.demonstration(demonstration).name}.jsonl.gz"
+
+
+def _written(condition: Any) -> str:
+    """A condition as the task file writes it (`{top: cube_red}`, `[empty, powder]`)."""
+    if isinstance(condition, dict):
+        return "{" + ", ".join(f"{k}: {_written(v)}" for k, v in condition.items()) + "}"
+    if isinstance(condition, list | tuple):
+        return "[" + ", ".join(_written(v) for v in condition) + "]"
+    return str(condition)
 
 
 # --------------------------------------------------------------------------- compiling
@@ -157,9 +186,10 @@ def compile_model(task: Task, declared: DeclaredModel) -> TaskModel:
     actions = list(declared.actions)
     if not actions:
         report(Problem("actions", "the model's actions (this file declares none)"))
-    stops = [a for a in actions if a.motion == "stop"]
+    stops = [a for a in actions if motion(a.motion).ends_trial]
     if len(stops) != 1:
-        report(Problem("actions", "exactly one action with motion stop (it ends a trial)",
+        ending = ", ".join(e.name for e in MOTIONS.values() if e.ends_trial)
+        report(Problem("actions", f"exactly one action with motion {ending} (it ends a trial)",
                        f"{len(stops)}: {', '.join(a.name for a in stops) or 'none'}"))
     compiled = [_compile_action(a, features, by_name, report) for a in actions]
     _check_cues(actions, task, report)
@@ -221,7 +251,9 @@ def compile_model(task: Task, declared: DeclaredModel) -> TaskModel:
                  for a in actions if a.cue is not None)
     keep = sorted({c.near for c in cues} | {f.of for f in features if f.kind == "area" and f.places})
     return TaskModel(declared.name, declared.task_name, Path(declared.file), features, space, symbolic,
-                     MappingProxyType(demonstrations), learn_from, settings, cues, tuple(keep))
+                     MappingProxyType(demonstrations), learn_from, settings, cues, tuple(keep),
+                     MappingProxyType({a.name: MappingProxyType(dict(a.when)) for a in actions}),
+                     tuple(Path(f) for f in declared.files or (declared.file,)))
 
 
 # --------------------------------------------------------------------------- features
@@ -273,9 +305,10 @@ def _feature(name: str, fs: FeatureSpec, task: Task, where: str, report) -> Feat
             return None
         for value, contents in groups.items():
             for k, c in enumerate(contents):
-                if c not in CONTENTS:
+                if c not in task.substances.contents:
                     report(Problem(f"{where}.values.{value}[{k}]" if isinstance(fs.values, dict) else f"{where}.values",
-                                   f"a content perception can read ({', '.join(CONTENTS)})", repr(c)))
+                                   f"a content perception can read (empty or a substance the task declares: "
+                                   f"{', '.join(task.substances.contents)})", repr(c)))
                 elif c in reads:
                     report(Problem(f"{where}.values.{value}", "contents in one value only",
                                    f"{c!r} is also in {reads[c]!r}"))
@@ -355,8 +388,8 @@ def _compile_action(action: TaskAction, features, by_name, report) -> CompiledAc
             continue
         f = by_name[key]
         effect[f] = features[f].effect(value, f"{label}.then.{key}", report)
-    if action.motion == "stop" and action.then:
-        report(Problem(f"{label}.then", "no effect: stop ends the trial where it is", repr(action.then)))
+    if motion(action.motion).ends_trial and action.then:
+        report(Problem(f"{label}.then", f"no effect: {action.motion} ends the trial where it is", repr(action.then)))
     return CompiledAction(action.name, allowed, tuple(effect))
 
 

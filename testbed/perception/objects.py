@@ -1,10 +1,11 @@
 """The object layer (IRL paper, Fig. 3): props' positions, colours and areas from the overhead
-frame, the stack of cubes, the cup's content and which prop is in the hand.
+frame, the stack of cubes, each container's content and which prop is in the hand.
 
 From an RGB-D frame: the depth turns every pixel into a height above the table, colour says
 which prop a pixel belongs to. Each prop has an appearance learned once, when the scene is
 set up (`calibrate_appearance`: its colour, the height of its top at rest, its size), the way
-a camera system is shown the objects before a session. At run time only RGB and depth are
+a camera system is shown the objects before a session; so does each content a container can
+hold (the task's substances, shown once in each container). At run time only RGB and depth are
 used; ground truth never.
 
 Seen from above, a stack shows only its top cube, and a hand over the stack or the cup hides
@@ -25,7 +26,6 @@ import numpy as np
 
 from testbed.perception.images import apply_gains, check_rgb, grey_world_gains
 
-CONTENTS = ("empty", "water", "coffee_powder", "water_coffee")
 LIFTED = 0.03  # a prop this much higher than at rest is off the table: in a hand
 SEARCH = 0.2  # metres around where a prop was last seen (it cannot have gone further in a frame)
 HIGHEST = 0.35  # nothing the human carries is this much higher than it stands
@@ -91,21 +91,15 @@ class ObjectState:
     positions: dict[str, tuple[float, float, float]]  # last known position of every prop
     areas: dict[str, str]  # inside / outside / held / none, last known
     stack: tuple[str, ...]  # bottom to top
-    cup_content: str | None
+    contents: dict[str, str]  # each container's content as last read (those read at least once)
     held: str | None
     hidden: tuple[str, ...]  # props not seen in this frame
-    container: str | None = None  # the prop whose content `cup_content` is
-
-    @property
-    def contents(self) -> dict[str, str]:
-        """Each container's content as last read (the layer reads one container)."""
-        return {self.container: self.cup_content} if self.container and self.cup_content else {}
 
 
 @dataclass
 class AppearanceModel:
     props: dict[str, Appearance]
-    contents: dict[str, tuple[float, float, float]]  # cup content -> Y, Cr, Cb of the disc
+    contents: dict[str, dict[str, tuple[float, float, float]]]  # container -> content -> Y, Cr, Cb of its disc
     table_colour: tuple[float, float, float]
     cube_size: float
 
@@ -119,11 +113,12 @@ class AppearanceModel:
 
 
 def calibrate_appearance(rgb, depth, segmentation, body_ids: dict[str, int], props, intrinsics,
-                         table_height: float, contents: dict[str, tuple] | None = None) -> AppearanceModel:
+                         table_height: float, contents: dict[str, dict[str, tuple]] | None = None) -> AppearanceModel:
     """Learn each prop's look from one labelled frame of the scene at rest (set-up time).
 
-    `props`: (name, stackable, container) for each prop; `contents`: the cup content colours
-    (from `content_colours`), defaulting to the cup's own colour for 'empty'."""
+    `props`: (name, stackable, container) for each prop; `contents`: for each container, the
+    colour of each content it can hold as the camera sees it (`content_colour` of a frame with
+    the container showing it), 'empty' defaulting to the container's own colour."""
     gains = grey_world_gains(rgb)
     ycc = _ycc(apply_gains(rgb, gains))
     heights = _heights(depth, intrinsics, table_height)
@@ -149,10 +144,11 @@ def calibrate_appearance(rgb, depth, segmentation, body_ids: dict[str, int], pro
                                depth_in)
         if stackable:
             cube.append(top)
-    content_colours = dict(contents or {})
-    cup = next((a for a in out.values() if a.container), None)
-    if cup is not None:
-        content_colours.setdefault("empty", cup.colours[0][0])
+    content_colours = {}
+    for name, look in out.items():
+        if look.container:
+            content_colours[name] = dict((contents or {}).get(name, {}))
+            content_colours[name].setdefault("empty", look.colours[0][0])
     return AppearanceModel(out, content_colours, table_colour, float(np.median(cube)) if cube else 0.05)
 
 
@@ -202,12 +198,12 @@ class ObjectLayer:
     positions: dict[str, tuple] = field(default_factory=dict)
     areas: dict[str, str] = field(default_factory=dict)
     stack: list[str] = field(default_factory=list)
-    cup_content: str | None = None
+    contents: dict[str, str] = field(default_factory=dict)  # container -> its content as last read
     held: str | None = None
-    grasp_hints: dict[str, str] = field(default_factory=dict)  # gesture -> the prop it holds
+    grasp_hints: dict[str, tuple[str, ...]] = field(default_factory=dict)  # gesture -> the props it takes
     _was_closed: bool = False
     _closed_for: int = 0  # frames the hand has been closed
-    _resting_cup: Sighting | None = None  # the container last seen whole and standing
+    _resting: dict[str, Sighting] = field(default_factory=dict)  # container -> last seen whole and standing
 
     def update(self, rgb, depth, intrinsics, skin: np.ndarray | None = None,
                hand_closed: bool | None = None, hand: np.ndarray | None = None,
@@ -238,19 +234,20 @@ class ObjectLayer:
                 [cols.mean() + 0.5], [rows.mean() + 0.5], [float(np.median(depth[rows, cols]))])[0])
         self._update_held(sightings, hand_point, hand_closed, gesture)
         self._update_stack(sightings, skin, intrinsics)
-        self._update_content(sightings, ycc, heights, intrinsics)
+        for name in self.model.contents:
+            self._update_content(name, sightings, ycc, heights, intrinsics)
         if self.held is not None:
             self.areas[self.held] = "held"
         hidden = tuple(n for n in self.model.props if n not in sightings)
-        container = next((n for n, a in self.model.props.items() if a.container), None)
         return ObjectState(sightings, dict(self.positions), dict(self.areas), tuple(self.stack),
-                           self.cup_content, self.held, hidden, container)
+                           dict(self.contents), self.held, hidden)
 
     # ------------------------------------------------------------------ the hand
 
     def _update_held(self, sightings, hand_point, hand_closed, gesture) -> None:
         """Take: the moment the hand closes, the prop it closed on (one just hidden under it,
-        or one against it; the gesture narrows it down, Table 1: Spoon holds the spoon). Only
+        or one against it; the gesture narrows it down, Table 1: Spoon holds the spoon, and a
+        gesture that several props share narrows it to them, reaching as far as their grips). Only
         a closing hand takes things here (no robot or bear in a human's task moves a prop).
         Carry: a held prop is where the hand is. Let go: the hand opening. A hand that closed on
         nothing tries again for `RETRY_FRAMES` frames while it stays closed."""
@@ -269,22 +266,23 @@ class ObjectLayer:
                 self._put_down(released)
             return
         if closing and hand_point is not None:
-            hinted = self.grasp_hints.get(gesture)
-            candidates = [hinted] if hinted in self.model.props else list(self.model.props)
+            hinted = self.grasp_hints.get(gesture, ())
+            candidates = [n for n in self.model.props if n in hinted] or list(self.model.props)
             near = []
             for name in candidates:
                 if name in self.stack[:-1]:
                     continue  # under another cube: only the top of a stack can be taken
                 seen = sightings.get(name)
-                if seen is not None and not seen.touching and name != hinted:
+                alone = hinted == (name,)  # the gesture is this prop's alone
+                if seen is not None and not seen.touching and not alone:
                     continue  # in plain view and apart from the hand: not taken
                 where = seen.position if seen is not None else self.positions.get(name)
                 if where is None:
-                    if name == hinted:
+                    if alone:
                         near.append((0.0, name))  # never seen (table-coloured), but the gesture says so
                     continue
                 distance = float(np.hypot(where[0] - hand_point[0], where[1] - hand_point[1]))
-                if distance < (HINTED_REACH if name == hinted else GRASP_REACH):
+                if distance < (HINTED_REACH if name in hinted else GRASP_REACH):
                     near.append((distance, name))
             if near:
                 self.held = min(near)[1]
@@ -409,27 +407,26 @@ class ObjectLayer:
         h, w = skin.shape
         return bool(skin[max(0, r - half):min(h, r + half + 1), max(0, c - half):min(w, c + half + 1)].any())
 
-    # ------------------------------------------------------------------ the cup
+    # ------------------------------------------------------------------ the containers
 
-    def _update_content(self, sightings, ycc, heights, intrinsics) -> None:
-        """The content's colour at the content's depth in the cup's mouth (so a spoon or a
-        spout over the cup is not read as content); kept while the mouth is hidden. A pot
-        tilted over the cup can hide all but a sliver of it, too little to find the cup by:
-        a cup nobody holds has not moved, so the sliver is read where it was last seen whole."""
-        if not self.model.contents:
+    def _update_content(self, name: str, sightings, ycc, heights, intrinsics) -> None:
+        """A container's content: the colour at the content's depth in its mouth (so a spoon or
+        a spout over it is not read as content), nearest to the colours it was shown; kept while
+        the mouth is hidden. A pot tilted over a cup can hide all but a sliver of it, too little
+        to find the cup by: a container nobody holds has not moved, so the sliver is read where
+        it was last seen whole."""
+        seen = sightings.get(name)
+        if seen is not None and not seen.lifted and not seen.partial:
+            self._resting[name] = seen
+        if self.held == name:
+            self._resting.pop(name, None)  # taken: where it stood says nothing any more
+        if seen is None:
+            seen = self._resting.get(name)
+        if seen is None or seen.lifted:
             return
-        cup = next((s for n, s in sightings.items() if self.model.props[n].container), None)
-        if cup is not None and not cup.lifted and not cup.partial:
-            self._resting_cup = cup
-        if self._resting_cup is not None and self.held == self._resting_cup.name:
-            self._resting_cup = None  # taken: where it stood says nothing any more
-        if cup is None and self._resting_cup is not None:
-            cup = self._resting_cup
-        if cup is None or cup.lifted:
-            return
-        look = self.model.props[cup.name]
-        surface = cup.height - look.content_depth
-        col, row = intrinsics.project(np.array(cup.position))[0]
+        look = self.model.props[name]
+        surface = seen.height - look.content_depth
+        col, row = intrinsics.project(np.array(seen.position))[0]
         mpp = _mpp(intrinsics, self.geometry.table_height)
         radius = max(1.5, 0.022 / mpp)
         r0, r1 = max(0, int(row - radius)), min(ycc.shape[0], int(row + radius) + 2)
@@ -437,8 +434,9 @@ class ObjectLayer:
         rows, cols = np.mgrid[r0:r1, c0:c1]
         disc = (rows - row) ** 2 + (cols - col) ** 2 <= radius ** 2
         disc &= np.abs(heights[r0:r1, c0:c1] - surface) < 0.012
-        names = list(self.model.contents)
-        prototypes = np.array([self.model.contents[n] for n in names], np.float32)
+        shown = self.model.contents[name]
+        names = list(shown)
+        prototypes = np.array([shown[n] for n in names], np.float32)
         pixels = ycc[r0:r1, c0:c1][disc]
         if not len(pixels):
             return
@@ -448,4 +446,4 @@ class ObjectLayer:
         if ok.sum() < SEEN_MIN_PIXELS:
             return  # hidden (a spout, a spoon or a hand over it): keep the last reading
         votes = np.bincount(nearest[ok], minlength=len(names))
-        self.cup_content = names[int(votes.argmax())]
+        self.contents[name] = names[int(votes.argmax())]

@@ -68,6 +68,11 @@ class Hand:
         self.body.free_joints(HAND_JOINTS)  # posed every step (apply), not driven
 
     @property
+    def grip(self) -> Pose | None:
+        """Where the held prop sits in the palm frame (None with nothing held)."""
+        return self._grip
+
+    @property
     def name(self) -> str:
         return self.body.name
 

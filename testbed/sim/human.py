@@ -29,6 +29,7 @@ from testbed.sim.motion import Do, Motion, Phase, Script, Until, Wait
 from testbed.sim.poses import from_euler, upright, yaw_of
 from testbed.sim.stage import Stage
 from testbed.sim.trajectory import wrap_near
+from testbed.tasks.motions import MOTIONS, motion
 from testbed.tasks.spec import Action
 
 #: The gesture a hand closes into, and carries a prop with, when the task's action names none
@@ -121,7 +122,8 @@ class SimulatedHuman:
         return self.script.phase if self.script else Phase(self.hand.gesture, STOP)
 
     def start(self, name: str) -> None:
-        """Begin the named action; BadInput if it is unknown or impossible right now."""
+        """Begin the named action; BadInput if it is unknown or physically impossible right now
+        (whether it is allowed is the intention model's `when:`, never checked here)."""
         if self.busy:
             raise BadInput(f"action {name!r}", Problem("human", "an idle human",
                                                        f"still doing {self.action.name!r}"))
@@ -130,7 +132,7 @@ class SimulatedHuman:
             raise BadInput(f"action {name!r}", Problem(
                 "action", f"an action of task {self.stage.task.name} "
                           f"({', '.join(self.stage.task.actions)})", repr(name)))
-        self._check(action)
+        self._check_physics(action)
         self.variation = Variation.draw(self.rng, self.spread)
         self.action = action
         self.script = Script(action.name, self._script(action), started_at=self.stage.time)
@@ -149,41 +151,34 @@ class SimulatedHuman:
         for hand in self.hands.values():
             hand.pose_fingers()
 
-    # ------------------------------------------------------------------ preconditions
+    # ------------------------------------------------------------------ what is physically possible
 
-    def _check(self, a: Action) -> None:
-        stage, hand = self.stage, self.hand
-        held = hand.held.name if hand.held else None
+    def _check_physics(self, a: Action) -> None:
+        """Refuse what no hand can do, whatever a task allows: reach a prop beyond the arm's
+        length, take a prop with a hand that holds another, take one that another hand (or the
+        arm, or the bear) holds or that fell off the table, act with a prop the hand does not
+        hold (the motion's `takes` and `needs_held`, testbed/tasks/motions.py)."""
+        entry = motion(a.motion)
         where = f"action {a.name!r}"
-        target = stage.props[a.target] if a.target else None
+        held = self.hand.held.name if self.hand.held else None
 
         def refuse(field_: str, expected: str, got: str) -> None:
             raise BadInput(where, Problem(field_, expected, got))
 
-        if target is not None and a.motion != "behaviour":
-            self._check_reach(where, target)
-        state = stage.task_state()
-        if a.motion == "grasp":
+        if a.target is None:
+            return
+        self._check_reach(where, self.stage.props[a.target])
+        if entry.takes:
             if held is not None:
-                refuse("hand", "a free hand", f"holding {held}")
-            if state.areas[a.target] == "off_table":
+                refuse("hand", f"a free hand to take {a.target} (a hand holding a prop cannot close on another)",
+                       f"holding {held}")
+            area = self.stage.task_state().areas[a.target]
+            if area == "held":
+                refuse("target", f"{a.target} free to take", "another hand holds it")
+            if area == "off_table":
                 refuse("target", f"{a.target} on the table", "it fell off")
-        elif a.motion in ("place", "pour", "spoon"):
-            if held != a.target:
-                refuse("hand", f"{a.target} in hand (grasp it first)", f"holding {held or 'nothing'}")
-        elif a.motion == "stack":
-            if held is not None:
-                refuse("hand", "a free hand", f"holding {held}")
-            if a.target in state.stack:
-                refuse("target", f"{a.target} outside the stack", f"stack is {', '.join(state.stack)}")
-        elif a.motion == "unstack":
-            if held is not None:
-                refuse("hand", "a free hand", f"holding {held}")
-            if not state.stack or state.stack[-1] != a.target:
-                refuse("target", f"{a.target} on top of the stack",
-                       f"stack is {', '.join(state.stack) or 'empty'}")
-        elif a.motion == "behaviour" and target is not None:
-            self._check_reach(where, target)
+        if entry.needs_held and held != a.target:
+            refuse("hand", f"{a.target} in hand (grasp it first)", f"holding {held or 'nothing'}")
 
     def _check_reach(self, where: str, target: Body) -> None:
         rest = np.array(self.stage.task.human.rest[self.working_side])
@@ -196,26 +191,12 @@ class SimulatedHuman:
     # ------------------------------------------------------------------ scripts
 
     def _script(self, a: Action) -> Iterator[Motion]:
-        if a.motion == "grasp":
-            yield from self.grasp(self.stage.props[a.target], hold=True, gesture=a.gesture)
-        elif a.motion == "place":
-            yield from self.put_down(self.stage.props[a.target], a.to, carry=a.gesture)
-        elif a.motion == "pour":
-            yield from self.pour(self.stage.props[a.target], self.stage.props[a.into])
-        elif a.motion == "spoon":
-            yield from self.spoon(self.stage.props[a.target], self.stage.props[a.source],
-                                  self.stage.props[a.into])
-        elif a.motion == "stack":
-            yield from self.grasp(self.stage.props[a.target], hold=False, gesture=a.gesture)
-            yield from self.put_down(self.stage.props[a.target], a.to, carry=a.gesture)
-        elif a.motion == "unstack":
-            yield from self.grasp(self.stage.props[a.target], hold=False, gesture=a.gesture)
-            yield from self.put_down(self.stage.props[a.target], "home", carry=a.gesture)
-        elif a.motion == "behaviour":
-            yield from behaviours.perform(self, a.behaviour, self.stage.props[a.target])
-        else:
-            yield from self.rest(phase=Phase("Empty", STOP))
-            yield Wait(0.3 + self.variation.pause, Phase("Empty", STOP))
+        """The motion's script (its registry entry's parts, each one of BLOCKS), in the
+        action's gesture or, where it names none, the motion's."""
+        entry = motion(a.motion)
+        gesture = a.gesture or entry.gesture
+        for part in entry.script:
+            yield from BLOCKS[part.block](self, a, gesture, **part.options)
 
     # Building blocks, shared by the task actions and the HBKN behaviours ---------------
 
@@ -346,12 +327,12 @@ class SimulatedHuman:
         yield hand.move([*back, *hand.drive[3:]], self.variation.t(0.6 * RETREAT),
                         phase=Phase("Empty", TRANSPORT_EMPTY))
 
-    def pour(self, pot: Body, cup: Body) -> Iterator[Motion]:
-        """Bring the spout over the cup, tilt the pot until water runs, tilt back."""
+    def pour(self, pot: Body, cup: Body, gesture: str = "GripTrans") -> Iterator[Motion]:
+        """Bring the spout over the cup, tilt the pot until what it holds runs, tilt back."""
         hand, v = self.hand, self.variation
         mouth = np.array(cup.link_pose("opening").position)
         yaw = yaw_of(pot.pose().orientation)
-        phase = Phase("GripTrans", TRANSPORT_LOADED)
+        phase = Phase(gesture, TRANSPORT_LOADED)
 
         def spout_at(height: float, tilt_deg: float) -> np.ndarray:
             pose = from_euler((mouth[0], mouth[1], mouth[2] + height), pitch=np.radians(tilt_deg), yaw=yaw)
@@ -360,7 +341,7 @@ class SimulatedHuman:
         drop = self.palm_above_bottom(pot)
         # Come in high (the pot's bottom clears the rim), then tilt about the spout while
         # lowering it, so that the pot's body swings up and back, away from the cup.
-        yield self.reach(hand, spout_at(0.17, 0), CARRY, "GripTrans", over=self.table() + CARRY_CLEARANCE + drop,
+        yield self.reach(hand, spout_at(0.17, 0), CARRY, gesture, over=self.table() + CARRY_CLEARANCE + drop,
                          phase=phase)
         tilt = 75.0 * min(v.amplitude, 1.1)
         for height, fraction in ((0.12, 0.45), (0.085, 0.75), (0.06, 1.0)):
@@ -369,22 +350,22 @@ class SimulatedHuman:
         for height, fraction in ((0.09, 0.5), (0.17, 0.0)):
             yield hand.move(spout_at(height, tilt * fraction), v.t(0.4), phase=phase)
         yield self.reach(hand, self.hold_point(pot), CARRY, phase=phase)
-        yield Wait(0.2, Phase("GripTrans", STOP))
+        yield Wait(0.2, Phase(gesture, STOP))
 
-    def spoon(self, spoon: Body, can: Body, cup: Body) -> Iterator[Motion]:
-        """Dip the spoon into the can, carry the powder to the cup and turn it over."""
+    def spoon(self, spoon: Body, can: Body, cup: Body, gesture: str = "Spoon") -> Iterator[Motion]:
+        """Dip the spoon into the can, carry the spoonful to the cup and turn it over."""
         hand, v = self.hand, self.variation
         can_mouth = np.array(can.link_pose("opening").position)
         powder = np.array(can.link_pose("powder").position)
         cup_mouth = np.array(cup.link_pose("opening").position)
         yaw = yaw_of(spoon.pose().orientation)
-        phase = Phase("Spoon", TRANSPORT_LOADED)
+        phase = Phase(gesture, TRANSPORT_LOADED)
 
         def bowl_at(point, pitch: float = 0.0, roll: float = 0.0) -> np.ndarray:
             return hand.drive_holding(from_euler(point, roll=roll, pitch=pitch, yaw=yaw), link="bowl")
 
         drop = self.palm_above_bottom(spoon)
-        yield self.reach(hand, bowl_at(can_mouth + [0, 0, 0.06]), CARRY, "Spoon",
+        yield self.reach(hand, bowl_at(can_mouth + [0, 0, 0.06]), CARRY, gesture,
                          over=self.table() + CARRY_CLEARANCE + drop, phase=phase)
         yield Do(lambda: (spoon.set_collision_with(can, False), hand.body.set_collision_with(can, False)))
         yield hand.move(bowl_at(powder + [0, 0, 0.006], pitch=0.6), v.t(0.6), phase=phase)
@@ -397,8 +378,46 @@ class SimulatedHuman:
         yield Wait(0.3, phase)
         yield hand.move(bowl_at(above_cup + [0, 0, 0.01]), v.t(0.45), phase=phase)
         yield self.reach(hand, self.hold_point(spoon), CARRY, phase=phase)
-        yield Wait(0.2, Phase("Spoon", STOP))
+        yield Wait(0.2, Phase(gesture, STOP))
 
     def _jittered(self, gesture: str) -> np.ndarray:
         return gesture_vector(gesture, self.variation.jitter, self.rng)
 
+
+
+# ------------------------------------------------------------------------------ the blocks
+# The building blocks the motions' scripts are made of (testbed/tasks/motions.py names them):
+# each takes the human, the action and its gesture, and yields the motion's movements.
+
+
+def _grasp(human: SimulatedHuman, a: Action, gesture: str | None, hold: bool) -> Iterator[Motion]:
+    yield from human.grasp(human.stage.props[a.target], hold=hold, gesture=gesture)
+
+
+def _put_down(human: SimulatedHuman, a: Action, gesture: str | None, to: str | None = None) -> Iterator[Motion]:
+    yield from human.put_down(human.stage.props[a.target], to or a.to, carry=gesture)
+
+
+def _pour(human: SimulatedHuman, a: Action, gesture: str | None) -> Iterator[Motion]:
+    yield from human.pour(human.stage.props[a.target], human.stage.props[a.into], gesture)
+
+
+def _spoon(human: SimulatedHuman, a: Action, gesture: str | None) -> Iterator[Motion]:
+    props = human.stage.props
+    yield from human.spoon(props[a.target], props[a.source], props[a.into], gesture)
+
+
+def _behaviour(human: SimulatedHuman, a: Action, gesture: str | None) -> Iterator[Motion]:
+    yield from behaviours.perform(human, a.behaviour, human.stage.props[a.target])
+
+
+def _rest(human: SimulatedHuman, a: Action, gesture: str | None) -> Iterator[Motion]:
+    phase = Phase(gesture or "Empty", STOP)
+    yield from human.rest(phase=phase)
+    yield Wait(0.3 + human.variation.pause, phase)
+
+
+BLOCKS = {"grasp": _grasp, "put_down": _put_down, "pour": _pour, "spoon": _spoon, "behaviour": _behaviour,
+          "rest": _rest}
+missing = {part.block for entry in MOTIONS.values() for part in entry.script} - set(BLOCKS)
+assert not missing, f"testbed/tasks/motions.py names blocks the human has not: {sorted(missing)}"

@@ -13,6 +13,7 @@ The world composes its actors (the human, the robot arm, the bear) and hands eac
 from __future__ import annotations
 
 from collections import deque
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -34,7 +35,9 @@ from testbed.sim.robot import RobotArm
 from testbed.sim.stage import Clock, Stage
 from testbed.sim.task_state import read_task_state
 from testbed.tasks.loader import load_task, resolve_model
-from testbed.tasks.spec import NAMED_COLOURS, Task
+from testbed.tasks.motions import HOME, motion
+from testbed.tasks.spec import Task
+from testbed.tasks.spec import rgba as colour_rgba
 from testbed.tasks.urdf_extent import UrdfError, urdf_extent
 
 PHYSICS_HZ = 240
@@ -76,14 +79,16 @@ class RobotAssist:
 
     @classmethod
     def for_action(cls, task: Task, name: str) -> RobotAssist:
-        """The arm's move that does the task action `name`: a `place` action's target to its
-        place, a `remove` action's target back home (BadInput for other actions)."""
+        """The arm's move that does the task action `name`, as its motion's registry entry says
+        (`arm`: its target to the action's `to`, or back home; BadInput for a motion the arm
+        cannot do)."""
         action = task.actions.get(" ".join(name.split()))
-        if action is None or action.target is None or action.motion not in ("stack", "unstack", "place"):
+        entry = motion(action.motion) if action is not None else None
+        if action is None or action.target is None or entry.arm is None:
+            doable = sorted(n for n, a in task.actions.items() if a.target and motion(a.motion).arm)
             raise BadInput(f"robot action {name!r}", Problem(
-                "action", "a place or remove action of the task", repr(name)))
-        to = action.to if action.motion in ("stack", "place") and action.to else "home"
-        return cls(action.target, to)
+                "action", f"an action of the task the arm can do ({', '.join(doable) or 'none'})", repr(name)))
+        return cls(action.target, action.to if entry.arm == "to" and action.to else HOME)
 
 
 @dataclass(frozen=True)
@@ -115,6 +120,10 @@ class World:
         self.camera = camera
         self.events: list[Event] = []
         self.queue: deque = deque()
+        #: The task's rule book, set by whoever drives the world (the app: the intention models'
+        #: `when:`): called with each human action before it starts, it raises BadInput for one
+        #: the rules do not allow now. The world itself refuses only what is physically impossible.
+        self.rules: Callable[[str], None] | None = None
         self.clock = Clock(DT)
         # the world composes its actors: each gets the stage, not the world
         self.stage = Stage(task, seed, bodies, self.props, {name: body.pose() for name, body in self.props.items()},
@@ -274,7 +283,7 @@ class World:
 
     def perform(self, action: str, timeout: float = 60.0, on_frame=None) -> None:
         """Do one human action now and step until the world is idle (BadInput if refused)."""
-        self.human.start(action)
+        self._start_human(action)
         self.events.append(Event(self.time, "started", action))
         self.run_until_idle(timeout, on_frame)
         self.events.append(Event(self.time, "finished", action))
@@ -303,9 +312,15 @@ class World:
             return self.bear
         return None
 
+    def _start_human(self, name: str) -> None:
+        """The human starts an action the rules allow (and the physics permits)."""
+        if self.rules is not None:
+            self.rules(name)
+        self.human.start(name)
+
     def _start(self, command) -> None:
         if isinstance(command, HumanAction):
-            self.human.start(command.name)
+            self._start_human(command.name)
         elif isinstance(command, RobotAssist):
             if self.robot is None:
                 raise BadInput("robot assist", Problem("robot", f"a robot in task {self.task.name}", "none"))
@@ -354,13 +369,6 @@ def _describe(command) -> str:
     return f"bear: {command.behaviour} {command.target or ''}".strip()
 
 
-def _rgba(colour) -> tuple[float, float, float, float] | None:
-    if colour is None:
-        return None
-    rgb = NAMED_COLOURS[colour] if isinstance(colour, str) else tuple(colour)
-    return tuple(rgb) + ((1.0,) if len(rgb) == 3 else ())
-
-
 def _load(client: int, field: str, model: str, task: Task, **kwargs) -> int:
     path = resolve_model(model)
     try:
@@ -394,7 +402,7 @@ def _load_bodies(task: Task, client: int) -> dict[str, Body]:
                     baseOrientation=orn, flags=flags)
         body = Body.wrap(prop.name, uid, client)
         body.free_joints()
-        rgba = _rgba(prop.colour)
+        rgba = colour_rgba(prop.colour)
         if rgba is not None:
             p.changeVisualShape(uid, -1, rgbaColor=list(rgba), physicsClientId=client)
         bodies[prop.name] = body
@@ -439,17 +447,21 @@ def _visual_bounds(bodies: dict[str, Body], client: int) -> dict[int, tuple[np.n
 
 
 def _container_physics(task: Task, props: dict[str, Body]) -> ContainerPhysics:
+    """The task's containers, the sources of its liquids (with a spout) and of its solids
+    (with an opening), and its spoons (with a bowl), from the props' declarations."""
     containers, pourers, sources, spoons = {}, {}, {}, {}
+    substances = task.substances
     for spec in task.props:
         body = props[spec.name]
         radius = (urdf_extent(str(resolve_model(spec.model))).hi[0])
         if spec.content is not None:
             colour = tuple(p.getVisualShapeData(body.uid, physicsClientId=body.client)[0][7])
             containers[spec.name] = Container(body, spec.content, radius, colour)
-        if spec.supplies == "water" and "spout" in body.links:
-            pourers[spec.name] = body
-        if spec.supplies == "coffee_powder":
-            sources[spec.name] = (body, radius)
+        form = substances.form(spec.supplies) if spec.supplies is not None else None
+        if form == "liquid" and "spout" in body.links:
+            pourers[spec.name] = (body, spec.supplies)
+        if form == "solid" and "opening" in body.links:
+            sources[spec.name] = (body, radius, spec.supplies)
         if "bowl" in body.links:
             spoons[spec.name] = body
-    return ContainerPhysics(containers, pourers, sources, spoons)
+    return ContainerPhysics(substances, containers, pourers, sources, spoons)

@@ -1,11 +1,11 @@
 """Hashes of what a recording or a compiled model was made from.
 
 A recording depends on the scene (table, areas, places, camera, hands, robot, bear, props and
-their model files, and what each action makes the human do), not on the intention model's
-`when` / `then`: `scene_digest`. A compiled model depends on the task file that declares the
-model (and those it includes), the recordings it learned from, and the compiler's version:
-`file_digest` and `compile_digest`. Edit what matters and the digest changes; touch nothing
-and it does not.
+their model files, the substances and what they mix into, and what each action makes the human
+do), not on the intention model's `when` / `then`: `scene_digest`. A compiled model depends on
+the task file that declares the model (and those it includes), the scene they build, the
+recording it learned from, and the compiler's version: `compile_digest`. Edit what matters and
+the digest changes; touch nothing and it does not.
 """
 
 from __future__ import annotations
@@ -20,15 +20,7 @@ from testbed.tasks.loader import resolve_model
 from testbed.tasks.spec import Task
 
 #: Bump when the compiled model's content changes for the same inputs.
-COMPILER_VERSION = 1
-
-
-def _sha(data: bytes) -> str:
-    return hashlib.sha256(data).hexdigest()
-
-
-def file_digest(path: str | Path) -> str:
-    return _sha(Path(path).read_bytes())
+COMPILER_VERSION = 2
 
 
 def scene_digest(task: Task) -> str:
@@ -45,6 +37,8 @@ def scene_digest(task: Task) -> str:
                           *(f"hand_{side}.urdf" for side in task.human.hands),
                           *(a.model for a in (task.robot, task.bear) if a is not None)}),
     }
+    if task.substances:  # what the containers hold shows in the frames, and how it mixes
+        scene["substances"] = dataclasses.asdict(task.substances)
     h = hashlib.sha256(json.dumps(scene, sort_keys=True, default=str).encode())
     for model in scene["models"]:
         path = resolve_model(model)
@@ -61,9 +55,11 @@ def _meshes(urdf: Path) -> list[Path]:
     return [f for f in (urdf.parent / n for n in names) if f.is_file()]
 
 
-def compile_digest(files: list[Path], recording: Path | None, source: str) -> str:
-    """The inputs of one compiled model: the task files, the recording, how it learned."""
-    h = hashlib.sha256(f"compiler {COMPILER_VERSION} source {source}".encode())
+def compile_digest(files: list[Path], recording: Path | None, source: str, scene: str) -> str:
+    """The inputs of one compiled model: the task files that declare it (and those they
+    include), the scene they build (`scene_digest`: a changed model file changes it), the
+    recording it learned from, how it learned."""
+    h = hashlib.sha256(f"compiler {COMPILER_VERSION} source {source} scene {scene}".encode())
     for f in files:
         h.update(Path(f).read_bytes())
     if recording is not None and recording.exists():

@@ -20,9 +20,9 @@ from pydantic import TypeAdapter, ValidationError
 from testbed.errors import BadInput, Problem
 from testbed.paths import URDF_DIR, tasks_dir
 from testbed.tasks.lines import locate
+from testbed.tasks.problems import problem_of
+from testbed.tasks.motions import TaskView, check_action
 from testbed.tasks.spec import (
-    BEHAVIOURS,
-    MOTIONS,
     NAMED_COLOURS,
     Action,
     ActionSpec,
@@ -30,11 +30,15 @@ from testbed.tasks.spec import (
     CameraSpec,
     DeclaredModel,
     HumanSpec,
+    MixtureSpec,
     PropSpec,
+    SubstanceSpec,
     TableSpec,
     Task,
     TaskFile,
+    rgba,
 )
+from testbed.tasks.substances import EMPTY, Mixture, Substance, Substances, cycle, ingredients
 from testbed.tasks.urdf_extent import UrdfError, urdf_extent
 
 TASK_FILE = "task.yaml"
@@ -56,8 +60,8 @@ def task_path(name_or_path: str | Path) -> Path:
     named = tasks_dir() / str(name_or_path) / TASK_FILE
     if named.is_file():
         return named
-    raise BadInput("--task", Problem("", f"a task name (one of: {', '.join(available_tasks())}) "
-                                             "or a path to a task file", repr(str(name_or_path))))
+    raise BadInput("name_or_path", Problem("", f"a task name (one of: {', '.join(available_tasks())}) "
+                                               "or a path to a task file", repr(str(name_or_path))))
 
 
 def resolve_model(model: str) -> Path | None:
@@ -101,32 +105,7 @@ def _read(path: Path) -> TaskFile:
     try:
         return _ADAPTER.validate_python(data)
     except ValidationError as err:
-        raise BadInput(path, locate(path, [_problem(e) for e in err.errors()])) from None
-
-
-def _problem(error: dict[str, Any]) -> Problem:
-    """Turn one pydantic error into 'field: expected ..., got ...'."""
-    loc = _dotted(error["loc"])
-    kind, msg = error["type"], error["msg"]
-    if kind == "missing":
-        return Problem(loc, "this field (it is required)")
-    if kind in ("extra_forbidden", "unexpected_keyword_argument"):
-        return Problem(loc, "no such field here (misspelt?)", repr(error.get("input")))
-    expected = msg[0].lower() + msg[1:] if msg else kind
-    expected = expected.replace("input should be ", "")
-    return Problem(loc, expected, repr(error.get("input")))
-
-
-def _dotted(loc: tuple) -> str:
-    out = ""
-    for part in loc:
-        if isinstance(part, int):
-            out += f"[{part}]"
-        elif part in ("function-after", "function-plain", "tagged-union") or "[" in str(part):
-            continue  # pydantic's union branch names
-        else:
-            out += ("." if out else "") + str(part)
-    return out
+        raise BadInput(path, locate(path, [problem_of(e) for e in err.errors()])) from None
 
 
 _SINGLE = ("table", "areas", "camera", "human", "robot", "bear")
@@ -139,7 +118,8 @@ def _merged_sections(path: Path, chain: tuple[Path, ...]) -> dict[str, Any]:
         raise BadInput(path, Problem("include", "no include cycle", cycle))
     spec = _read(path)
     merged: dict[str, Any] = {"name": spec.name, "description": spec.description, "places": {},
-                              "props": [], "actions": [], "models": [], "sources": {}}
+                              "props": [], "actions": [], "models": [], "sources": {}, "substances": {},
+                              "mixtures": [], "files": []}
     for key in _SINGLE:
         merged[key] = None
     for k, name in enumerate(spec.include):
@@ -158,18 +138,26 @@ def _merged_sections(path: Path, chain: tuple[Path, ...]) -> dict[str, Any]:
             merged[key] = inc[key]
             merged["sources"][key] = name
         merged["places"].update(inc["places"])
+        for name, origin in inc["substances"].items():
+            merged["substances"].setdefault(name, []).extend(origin)
+        merged["mixtures"] += inc["mixtures"]
         merged["props"] += inc["props"]
         merged["actions"] += inc["actions"]
         merged["models"] += inc["models"]
+        merged["files"] += [f for f in inc["files"] if f not in merged["files"]]
     for key in _SINGLE:
         own = getattr(spec, key)
         if own is not None:
             merged[key] = own
     merged["places"].update(spec.places)
+    for name, substance in spec.substances.items():
+        merged["substances"].setdefault(name, []).append((str(path), substance))
+    merged["mixtures"] += [(str(path), k, m) for k, m in enumerate(spec.mixtures)]
     merged["props"] += [(str(path), k, p) for k, p in enumerate(spec.props)]
     merged["actions"] += [(str(path), k, a) for k, a in enumerate(spec.actions)]
+    merged["files"].append(str(path))
     if spec.model is not None:
-        merged["models"].append((str(path), spec.model, spec.name))
+        merged["models"].append((str(path), spec.model, spec.name, tuple(merged["files"])))
     return merged
 
 
@@ -221,6 +209,7 @@ def _check(path: Path, s: dict[str, Any], problems: list[Problem]) -> Task:
             continue
         footprints.append((key, ext.footprint(*agent.base, agent.yaw)))
 
+    substances = _substances(path, s, problems)
     names: dict[str, str] = {}
     props: list[PropSpec] = []
     for origin in s["props"]:
@@ -232,7 +221,13 @@ def _check(path: Path, s: dict[str, Any], problems: list[Problem]) -> Task:
             continue
         names[prop.name] = where
         props.append(prop)
-        _check_colour(prop, where, problems)
+        _check_colour(prop.colour, f"{where}.colour", problems)
+        if prop.content is not None and prop.content not in substances.contents:
+            problems.append(Problem(f"{where}.content", f"{EMPTY} or a substance of the task "
+                                    f"({_listed(substances.by_name)})", repr(prop.content)))
+        if prop.supplies is not None and prop.supplies not in substances:
+            problems.append(Problem(f"{where}.supplies", f"a substance of the task ({_listed(substances.by_name)})",
+                                    repr(prop.supplies)))
         model = resolve_model(prop.model)
         if model is None:
             problems.append(Problem(f"{where}.model", "a model file in urdf/ (or pybullet_data)", repr(prop.model)))
@@ -254,29 +249,85 @@ def _check(path: Path, s: dict[str, Any], problems: list[Problem]) -> Task:
                 problems.append(Problem(f"{where}.position", f"a place clear of {other}", str(prop.position)))
         footprints.append((f"prop {prop.name}", poly))
 
-    actions, by_file = _expand_actions(path, s, names, problems)
+    actions, by_file = _expand_actions(path, s, substances, problems)
     if not actions:
         problems.append(Problem("actions", "at least one action"))
-    models = [DeclaredModel(file, spec, tuple(by_file.get(file, ())), task_name)
-              for file, spec, task_name in s["models"]]
+    models = [DeclaredModel(file, spec, tuple(by_file.get(file, ())), task_name, files)
+              for file, spec, task_name, files in s["models"]]
     if problems:
         return None  # type: ignore[return-value]
     return Task(name=s["name"], description=s["description"], path=str(path), table=table,
                 areas=areas, places=dict(s["places"]), camera=s["camera"] or CameraSpec(),
                 human=s["human"] or HumanSpec(), robot=s["robot"], bear=s["bear"],
-                props=tuple(props), actions=actions, models=tuple(models))
+                props=tuple(props), actions=actions, models=tuple(models), substances=substances,
+                files=tuple(s["files"]))
 
 
-def _check_colour(prop: PropSpec, where: str, problems: list[Problem]) -> None:
-    c = prop.colour
+def _listed(names) -> str:
+    return ", ".join(names) or "none declared: see substances:"
+
+
+def _check_colour(c, where: str, problems: list[Problem]) -> bool:
     if c is None:
-        return
+        return True
     if isinstance(c, str):
         if c not in NAMED_COLOURS:
-            problems.append(Problem(f"{where}.colour", f"a colour name ({', '.join(NAMED_COLOURS)}) "
-                                    "or [r, g, b] in 0..1", repr(c)))
+            problems.append(Problem(where, f"a colour name ({', '.join(NAMED_COLOURS)}) or [r, g, b] in 0..1",
+                                    repr(c)))
+            return False
     elif not all(0.0 <= v <= 1.0 for v in c):
-        problems.append(Problem(f"{where}.colour", "[r, g, b] or [r, g, b, a] with values in 0..1", str(c)))
+        problems.append(Problem(where, "[r, g, b] or [r, g, b, a] with values in 0..1", str(c)))
+        return False
+    return True
+
+
+def _substances(path: Path, s: dict[str, Any], problems: list[Problem]) -> Substances:
+    """The task's substances and mixtures (its own and its includes'), checked: a name other
+    than empty, a colour, mixtures of declared substances giving a declared one, no substance
+    made out of itself, and files that declare one substance agreeing on it."""
+    declared: dict[str, SubstanceSpec] = {}
+    for name, origins in s["substances"].items():
+        file, first = origins[0]
+        where = f"substances.{name}" + ("" if file == str(path) else f" from {Path(file).parent.name}")
+        if any(spec != first for _, spec in origins[1:]):
+            problems.append(Problem(where, "the files that declare it to agree on its colour and form",
+                                    ", ".join(f"{Path(f).parent.name}: {sp.colour} {sp.form}" for f, sp in origins)))
+        if name == EMPTY:
+            problems.append(Problem(where, f"a name other than {EMPTY} (what a container holds when it holds "
+                                    "nothing)", repr(name)))
+            continue
+        if _check_colour(first.colour, f"{where}.colour", problems):
+            declared[name] = first
+    mixtures: list[tuple[tuple[str, str], str]] = []
+    seen: dict[frozenset, str] = {}
+    for file, k, mixture in s["mixtures"]:
+        m: MixtureSpec = mixture
+        where = f"mixtures[{k}]" + ("" if file == str(path) else f" from {Path(file).parent.name}")
+        bad = [(f"of[{i}]", name) for i, name in enumerate(m.of) if name not in declared]
+        bad += [("gives", m.gives)] if m.gives not in declared else []
+        for key, name in bad:
+            problems.append(Problem(f"{where}.{key}", f"a substance of the task ({_listed(declared)})", repr(name)))
+        if bad:
+            continue
+        if m.of[0] == m.of[1]:
+            problems.append(Problem(f"{where}.of", "two different substances", repr(list(m.of))))
+            continue
+        pair = frozenset(m.of)
+        if pair in seen and seen[pair] != m.gives:
+            problems.append(Problem(f"{where}.gives", f"what the other mixture of {m.of[0]} and {m.of[1]} gives "
+                                    f"({seen[pair]})", repr(m.gives)))
+            continue
+        seen[pair] = m.gives
+        mixtures.append((tuple(m.of), m.gives))
+    loop = cycle(mixtures)
+    if loop:
+        problems.append(Problem("mixtures", "no substance made, mixture by mixture, out of itself",
+                                " <- ".join(loop)))
+        mixtures = []
+    made_of = ingredients({n: () for n in declared}, mixtures)
+    return Substances({name: Substance(name, rgba(spec.colour), spec.form, made_of[name])
+                       for name, spec in declared.items()},
+                      tuple(dict.fromkeys(Mixture(of, gives) for of, gives in mixtures)))
 
 
 def _overlap(a: np.ndarray, b: np.ndarray, tolerance: float = 1e-3) -> bool:
@@ -295,19 +346,18 @@ def _overlap(a: np.ndarray, b: np.ndarray, tolerance: float = 1e-3) -> bool:
     return True
 
 
-def _expand_actions(path: Path, s: dict[str, Any], props: dict[str, str],
+def _expand_actions(path: Path, s: dict[str, Any], substances: Substances,
                     problems: list[Problem]) -> tuple[dict[str, Action], dict[str, list[Action]]]:
     """The concrete actions by name, and each file's own actions (an intention model's).
 
     Two files may both declare an action (`stop`) if they agree on what the human does; what
     each file's model says of it (`when`, `then`, `says`, `cue`) is its own."""
-    by_name = {p[2].name: p[2] for p in s["props"]}
+    view = TaskView({p[2].name: p[2] for p in s["props"]}, s["places"], substances)
     actions: dict[str, Action] = {}
     by_file: dict[str, list[Action]] = {}
     for origin in s["actions"]:
         spec: ActionSpec = origin[2]
         where = _where(origin, path, "actions")
-        params = MOTIONS[spec.motion]
         templated = "{target}" in spec.name
         if templated and spec.targets is None:
             problems.append(Problem(f"{where}.targets", "the props that {target} stands for"))
@@ -333,7 +383,7 @@ def _expand_actions(path: Path, s: dict[str, Any], props: dict[str, str],
                             gesture=spec.gesture, says=says, when=fill(dict(spec.when)),
                             then=fill(dict(spec.then)), cue=cue, assist=spec.assist,
                             word=word if templated else None, where=where)
-            bad = _check_action(action, params, by_name, s["places"], where)
+            bad = check_action(action, view, where)
             if bad:
                 problems.extend(bad)
                 continue
@@ -367,56 +417,20 @@ def _filler(target: str | None):
     return fill
 
 
-def _check_action(a: Action, params: tuple[str, ...], props: dict[str, PropSpec],
-                  places: dict[str, Any], where: str) -> list[Problem]:
-    out: list[Problem] = []
-    for key in ("target", "to", "into", "source", "behaviour"):
-        value = getattr(a, key)
-        if key in params and value is None:
-            out.append(Problem(f"{where}.{key if key != 'target' else 'target(s)'}",
-                               f"a {key} for a '{a.motion}' action"))
-        elif key not in params and value is not None:
-            out.append(Problem(f"{where}.{key}", f"nothing: a '{a.motion}' action takes only "
-                               f"{', '.join(params) or 'no parameters'}", repr(value)))
-    if out:
-        return out
-    for key in ("target", "into", "source"):
-        value = getattr(a, key)
-        if value is not None and value not in props:
-            out.append(Problem(f"{where}.{key}", f"a prop of this task ({', '.join(props)})", repr(value)))
-    if out:
-        return out
-    if a.to is not None and a.to != "home" and a.to not in places:
-        out.append(Problem(f"{where}.to", f"'home' or a place ({', '.join(places) or 'none defined'})",
-                           repr(a.to)))
-    if a.motion == "pour" and props[a.target].supplies != "water":
-        out.append(Problem(f"{where}.target", "a prop that supplies water", repr(a.target)))
-    if a.motion == "spoon" and props[a.source].supplies != "coffee_powder":
-        out.append(Problem(f"{where}.source", "a prop that supplies coffee_powder", repr(a.source)))
-    if a.motion in ("pour", "spoon") and props[a.into].content is None:
-        out.append(Problem(f"{where}.into", "a container (a prop with a content)", repr(a.into)))
-    if a.motion in ("stack", "unstack") and not props[a.target].stackable:
-        out.append(Problem(f"{where}.target", "a stackable prop", repr(a.target)))
-    if a.assist and (a.motion not in ("stack", "unstack", "place") or a.target is None):
-        out.append(Problem(f"{where}.assist", "a pick-and-place of a prop (motion stack, unstack or place)",
-                           f"motion {a.motion}"))
-    if a.behaviour is not None and a.behaviour not in BEHAVIOURS:
-        out.append(Problem(f"{where}.behaviour", f"one of {', '.join(BEHAVIOURS)}", repr(a.behaviour)))
-    return out
-
-
 def as_dict(task: Task) -> dict[str, Any]:
     """A plain-data view of a task (for --json output)."""
     return dataclasses.asdict(task)
 
 
-def with_camera_size(task: Task, width: int | None, height: int | None, source: str = "--width/--height") -> Task:
-    """The task with its overhead camera resized (BadInput outside 16..2048 pixels)."""
+def with_camera_size(task: Task, width: int | None, height: int | None) -> Task:
+    """The task with its overhead camera resized (BadInput naming `width` or `height` outside
+    16..2048 pixels)."""
     if width is None and height is None:
         return task
     try:
         camera = dataclasses.replace(task.camera, width=width or task.camera.width,
                                      height=height or task.camera.height)
     except ValidationError:
-        raise BadInput(source, Problem("", "16..2048 pixels", f"{width} x {height}")) from None
+        raise BadInput("width" if width is not None and not 16 <= width <= 2048 else "height",
+                       Problem("", "16..2048 pixels", f"{width} x {height}")) from None
     return dataclasses.replace(task, camera=camera)

@@ -16,29 +16,17 @@ from typing import Annotated, Any, Literal
 from pydantic import ConfigDict, Field
 from pydantic.dataclasses import dataclass
 
+from testbed.tasks.motions import MOTIONS
+from testbed.tasks.substances import Substances
+
 _STRICT = ConfigDict(extra="forbid", frozen=True)
 
 Vec2 = tuple[float, float]
 Vec3 = tuple[float, float, float]
 Identifier = Annotated[str, Field(pattern=r"^[a-z][a-z0-9_]*$")]
 
-#: Cup contents the object layer can see from above (IRL paper, Fig. 7, plus the mixture).
-CONTENTS = ("empty", "water", "coffee_powder", "water_coffee")
-#: What a source prop gives: the pot pours water, the can gives coffee powder.
-SUPPLIES = ("water", "coffee_powder")
 #: The eight arm behaviours of the HBKN paper, in its Table 1 order.
 BEHAVIOURS = ("WB", "WO", "Po", "Tch", "Pu", "Gr", "Re", "Th")
-#: Motion primitives the simulated human can execute, and the parameters each one needs.
-MOTIONS = {
-    "grasp": ("target",),
-    "place": ("target", "to"),
-    "pour": ("target", "into"),
-    "spoon": ("target", "source", "into"),
-    "stack": ("target", "to"),
-    "unstack": ("target",),
-    "behaviour": ("behaviour", "target"),
-    "stop": (),
-}
 #: The hand gestures of the IRL paper's Fig. 4 / Table 1 (what the gesture CNN reads).
 GESTURES = ("Empty", "Grip", "GripTrans", "Spoon", "Hold")
 
@@ -52,6 +40,14 @@ NAMED_COLOURS = {
     "purple": (0.55, 0.20, 0.70),
     "grey": (0.60, 0.60, 0.62),
 }
+
+
+def rgba(colour) -> tuple[float, float, float, float] | None:
+    """A checked colour (a name of NAMED_COLOURS, RGB or RGBA in 0..1) as RGBA."""
+    if colour is None:
+        return None
+    rgb = NAMED_COLOURS[colour] if isinstance(colour, str) else tuple(float(v) for v in colour)
+    return tuple(rgb) + ((1.0,) if len(rgb) == 3 else ())
 
 
 @dataclass(config=_STRICT)
@@ -127,12 +123,33 @@ class PropSpec:
     model: str
     position: Vec2
     yaw: float = 0.0
-    colour: str | tuple[float, float, float] | tuple[float, float, float, float] | None = None
-    #: a container's initial content (the cup)
-    content: Literal["empty", "water", "coffee_powder", "water_coffee"] | None = None
-    #: what a source gives (the pot: water, the can: coffee powder)
-    supplies: Literal["water", "coffee_powder"] | None = None
+    colour: Colour | None = None
+    #: a container's initial content: `empty` or one of the task's substances (the cup)
+    content: Identifier | None = None
+    #: the substance a source gives (the pot: water, the can: coffee powder)
+    supplies: Identifier | None = None
     stackable: bool = False
+
+
+Colour = str | tuple[float, float, float] | tuple[float, float, float, float]
+
+
+@dataclass(config=_STRICT)
+class SubstanceSpec:
+    """One entry of `substances:`: its colour as the camera sees it (a colour name, or RGB(A)
+    in 0..1) and its form (a liquid is poured from a spout, a solid spooned from an opening)."""
+
+    colour: Colour
+    form: Literal["liquid", "solid"]
+
+
+@dataclass(config=_STRICT)
+class MixtureSpec:
+    """One entry of `mixtures:`: two contents that give a third, declared as a substance too
+    (`{of: [water, coffee_powder], gives: water_coffee}`)."""
+
+    of: tuple[Identifier, Identifier]
+    gives: Identifier
 
 
 Condition = Any
@@ -166,7 +183,7 @@ class ActionSpec:
     """
 
     name: Annotated[str, Field(min_length=1)]
-    motion: Literal["grasp", "place", "pour", "spoon", "stack", "unstack", "behaviour", "stop"]
+    motion: Literal[tuple(MOTIONS)]  # the registry's motions (testbed/tasks/motions.py)
     target: str | None = None
     targets: list[str] | dict[str, str] | None = None
     to: str | None = None
@@ -289,6 +306,8 @@ class TaskFile:
     human: HumanSpec | None = None
     robot: AgentSpec | None = None
     bear: AgentSpec | None = None
+    substances: dict[Identifier, SubstanceSpec] = Field(default_factory=dict)
+    mixtures: list[MixtureSpec] = Field(default_factory=list)
     props: list[PropSpec] = Field(default_factory=list)
     actions: list[ActionSpec] = Field(default_factory=list)
     model: ModelSpec | None = None
@@ -324,6 +343,7 @@ class DeclaredModel:
     spec: ModelSpec
     actions: tuple[Action, ...]
     task_name: str
+    files: tuple[str, ...] = ()  # the declaring file and every file it includes: what the model is made of
 
     @property
     def name(self) -> str:
@@ -351,6 +371,8 @@ class Task:
     props: tuple[PropSpec, ...]
     actions: dict[str, Action]
     models: tuple[DeclaredModel, ...] = ()
+    substances: Substances = dataclasses.field(default_factory=Substances)
+    files: tuple[str, ...] = ()  # this task's file and every file it includes
 
     def prop(self, name: str) -> PropSpec:
         for p in self.props:

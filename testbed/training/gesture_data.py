@@ -87,7 +87,7 @@ class GestureFrames:
         grips = {}
         for prop in ("cup", "pot", "spoon"):
             self.world.perform(f"grasp {prop}")
-            grips[prop] = self.world.human.hand._grip
+            grips[prop] = self.world.human.hand.grip
             self.world.perform(f"place {prop}")
         return grips
 

@@ -4,11 +4,11 @@
         [--trials 100] [--demonstrations all|learn_from] [--out DIR] [--keep]
 
 For each task and demonstration, the same seeded trials are recorded twice, into two fresh
-folders: by one worker process, then by two (`testbed.authoring.record`, what `testbed task
-record --jobs N` runs). Reported: wall time and simulated time of each, trials a minute, the
+folders: by this process, then by two worker processes (`testbed.authoring.record` on
+testbed.batch's serial and processes pools, what `testbed task record --jobs N` runs). Reported: wall time and simulated time of each, trials a minute, the
 speed-up, and whether the two files are byte for byte the same (they must be: the same seed
 gives the same file whatever the number of workers). Then the compile of each recording
-(`testbed.authoring.compile`: tracking every trial's frames, counting P, the IRL LP and the
+(`testbed.intent.compiled`: tracking every trial's frames, counting P, the IRL LP and the
 frequency baseline) is timed. `--keep` leaves the recordings in --out. Prints one JSON object.
 Not a test: 100 trials of a task take the better part of an hour on one core.
 """
@@ -25,8 +25,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
-from testbed.authoring.compile import compile_demonstration  # noqa: E402
+from testbed.intent.compiled import compile_demonstration  # noqa: E402
 from testbed.authoring.record import plan_jobs, record  # noqa: E402
+from testbed.batch.backends import make_pool  # noqa: E402
 from testbed.intent.task_model import models_of  # noqa: E402
 from testbed.machine import describe_machine  # noqa: E402
 from testbed.tasks.loader import load_task  # noqa: E402
@@ -56,7 +57,8 @@ def main(argv=None) -> int:
                     folder.mkdir(parents=True, exist_ok=True)
                     final = folder / f"{demo}.jsonl.gz"
                     final.unlink(missing_ok=True)
-                    result = record(jobs, final, workers=workers, force=True)
+                    pool = (lambda w=workers: make_pool("processes" if w > 1 else "serial", w))
+                    result = record(jobs, final, pool, force=True)
                     files[workers] = final
                     row[f"record_{workers}_process_s"] = round(result.seconds, 1)
                     row[f"trials_per_minute_{workers}_process"] = round(60 * args.trials / result.seconds, 2)
@@ -74,7 +76,7 @@ def main(argv=None) -> int:
                 copy = load_task(scratch)
                 copy_model = next(m for m in models_of(copy) if m.name == model.name)
                 started = time.perf_counter()
-                compiled = compile_demonstration(copy, copy_model, demo, "recorded", force=True)
+                compiled, _ = compile_demonstration(copy_model, demo, "recorded", force=True)
                 row["compile_s"] = round(time.perf_counter() - started, 2)
                 row["differences"] = list(compiled.differences)
                 rows.append(row)

@@ -127,7 +127,7 @@ def object_layer_accuracy(seeds) -> dict:
                         o, t = agent.latest, world.task_state()
                         frames += 1
                         ok["stack"] += o.objects.stack == t.stack
-                        ok["cup_content"] += o.objects.cup_content == t.contents.get("cup")
+                        ok["cup_content"] += o.objects.contents.get("cup") == t.contents.get("cup")
                         ok["held"] += o.objects.held == t.held["hand_right"]
                         ok["gesture"] += o.gesture == t.gestures["hand_right"]
             world.close()
