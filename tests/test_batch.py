@@ -16,8 +16,8 @@ from pathlib import Path
 
 import pytest
 
-from testbed.batch.local import ProcessPool, SerialPool
 from testbed.batch.backends import make_pool
+from testbed.batch.local import ProcessPool, SerialPool
 from testbed.batch.scheduler import run_jobs
 from testbed.errors import BadInput
 

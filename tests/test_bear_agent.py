@@ -170,7 +170,12 @@ def test_the_panel_updates_only_what_changed():
 def test_the_if_plot_draws_each_object_in_its_colour_from_the_scene_description():
     """The panel has no colours of its own for the toys: it reads them from the scene the viewer
     shows (each body's largest visual), and keeps one colour for the human's line."""
-    from testbed.contract.scene import BodyDescription, LinkDescription, SceneDescription, VisualShape
+    from testbed.contract.scene import (
+        BodyDescription,
+        LinkDescription,
+        SceneDescription,
+        VisualShape,
+    )
     from testbed.contract.snapshot import Pose
     from testbed.viewer.hbkn_panel import HUMAN_COLOUR
 

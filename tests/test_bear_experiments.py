@@ -7,11 +7,11 @@ from __future__ import annotations
 import pytest
 
 from testbed.app.bear_scenario_runner import run_bear_scenario
+from testbed.hbkn.bear_scenario import load_bear_scenario
 from testbed.hbkn.constants import U0
 from testbed.hbkn.reading import find_cbkl
 from testbed.hbkn.store import HBKNStore
 from testbed.paths import PROJECT_ROOT
-from testbed.hbkn.bear_scenario import load_bear_scenario
 
 SCENARIOS = PROJECT_ROOT / "tasks" / "bear_play" / "scenarios"
 

@@ -13,8 +13,8 @@ from pathlib import Path
 import pytest
 
 from testbed.errors import BadInput
-from testbed.paths import PROJECT_ROOT
 from testbed.hbkn.bear_scenario import load_bear_scenario
+from testbed.paths import PROJECT_ROOT
 
 SCENARIOS = sorted((PROJECT_ROOT / "tasks" / "bear_play" / "scenarios").glob("*.yaml"))
 TABLE = json.loads((PROJECT_ROOT / "testbed" / "hbkn" / "table1.json").read_text())

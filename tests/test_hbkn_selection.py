@@ -12,7 +12,12 @@ from testbed.hbkn import synthetic
 from testbed.hbkn.constants import DTW_WINDOW_PERCENTS
 from testbed.hbkn.dtw import band_radius, dtw_distance, dtw_distance_numpy, parse_window
 from testbed.hbkn.lower_bound import envelope, envelopes, lb_keogh
-from testbed.hbkn.normalisation import NORMALISATIONS, parse_normalisation, prepare, zscore
+from testbed.hbkn.normalisation import (
+    NORMALISATIONS,
+    parse_normalisation,
+    prepare,
+    zscore,
+)
 from testbed.hbkn.recognizer import DTWRecognizer, Template
 from testbed.hbkn.selection import NearestNeighbours, SearchCost, select
 

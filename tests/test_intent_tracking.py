@@ -12,11 +12,11 @@ import numpy as np
 import pytest
 from irl_paper import coffee, stacking
 
+from testbed.intent.compiled import learned_policy
 from testbed.intent.episodes import Step
 from testbed.intent.scene_reading import SceneReading
 from testbed.intent.state_tracker import StateTracker
 from testbed.intent.suggest import suggest
-from testbed.intent.compiled import learned_policy
 
 COLOURS = ("blue", "green", "red")
 CUBES = {c: f"cube_{c}" for c in COLOURS}

@@ -318,3 +318,15 @@ def test_a_viewer_runs_without_physics_fed_snapshots_made_by_hand():
     ok, *position, physics = out.stdout.split()
     assert ok == "True" and physics == "False"
     assert [float(v.strip("(),")) for v in position] == pytest.approx([0.3, -0.2, 0.8])
+
+
+def test_no_class_is_defined_twice_under_one_name():
+    """A name means one thing across the package (a scenario's step is no MDP step, a validation
+    stage no simulator stage)."""
+    defined: dict[str, list[str]] = {}
+    for path in PACKAGE.rglob("*.py"):
+        for node in ast.parse(path.read_text(), str(path)).body:
+            if isinstance(node, ast.ClassDef):
+                defined.setdefault(node.name, []).append(str(path.relative_to(PACKAGE.parent)))
+    assert len(defined) > 100
+    assert {name: files for name, files in defined.items() if len(files) > 1} == {}

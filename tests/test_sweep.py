@@ -25,8 +25,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from testbed.batch.local import SerialPool
 from testbed.batch.backends import make_pool
+from testbed.batch.local import SerialPool
 from testbed.cli import main
 from testbed.errors import BadInput
 from testbed.sweep import plot

@@ -16,7 +16,6 @@ import sys
 from pathlib import Path
 
 import pytest
-import yaml
 
 from testbed.errors import BadInput
 from testbed.paths import PROJECT_ROOT
@@ -54,49 +53,6 @@ def test_the_substances_and_what_they_mix_into_come_from_the_task_file():
     assert tea.mix("tea", "milk") == tea.mix("milk", "tea") == "milk_tea"
     assert tea.mix("milk_tea", "tea") == "milk_tea"  # more of what it is made of
     assert load_task("cube_stacking").substances.contents == (EMPTY,)
-
-
-def _milk_tea_copy(tmp_path: Path, change) -> Path:
-    folder = tmp_path / "milk_tea"
-    shutil.copytree(TASKS / "milk_tea", folder, ignore=shutil.ignore_patterns("compiled", "demonstrations"))
-    path = folder / "task.yaml"
-    data = yaml.safe_load(path.read_text())
-    change(data)
-    path.write_text(yaml.safe_dump(data, sort_keys=False))
-    return path
-
-
-FAULTS = {
-    "undeclared_supply": (lambda d: d["props"][0].update(supplies="coffee"),
-                          ["props[0] (teapot).supplies", "a substance of the task", "'coffee'"]),
-    "undeclared_content": (lambda d: d["props"][2].update(content="soup"), ["props[2] (cup).content", "'soup'"]),
-    "empty_as_a_substance": (lambda d: d["substances"].update(empty={"colour": "white", "form": "liquid"}),
-                             ["substances.empty", "a name other than empty"]),
-    "bad_colour": (lambda d: d["substances"]["tea"].update(colour=[2, 0, 0]), ["substances.tea.colour", "0..1"]),
-    "bad_form": (lambda d: d["substances"]["tea"].update(form="gas"), ["substances.tea.form", "'gas'"]),
-    "mixture_of_nothing": (lambda d: d["mixtures"][0].update(of=["tea", "honey"]),
-                           ["mixtures[0].of[1]", "'honey'"]),
-    "mixture_made_of_itself": (lambda d: d["mixtures"].append({"of": ["milk_tea", "tea"], "gives": "milk"}),
-                               ["mixtures", "out of itself"]),
-    "pour_from_a_solid": (lambda d: d["substances"]["tea"].update(form="solid"),
-                          ["actions[1] (pour tea).target", "a prop that supplies a liquid"]),
-    "content_value_undeclared": (lambda d: d["model"]["features"]["content"]["values"].append("soup"),
-                                 ["model.features.content.values", "'soup'"]),
-}
-
-
-@pytest.mark.parametrize("fault", sorted(FAULTS))
-def test_a_faulty_substance_is_one_message_naming_the_file_and_the_field(tmp_path, fault):
-    from testbed.intent.task_model import models_of
-
-    change, fragments = FAULTS[fault]
-    path = _milk_tea_copy(tmp_path, change)
-    with pytest.raises(BadInput) as err:
-        models_of(load_task(path))
-    message = err.value.message
-    assert str(path) in message
-    for fragment in fragments:
-        assert fragment in message, f"{fragment!r} not in:\n{message}"
 
 
 def _code_names(path: Path) -> set[str]:
@@ -160,9 +116,9 @@ def test_every_motion_names_blocks_the_human_has_and_gestures_of_table_1():
 def test_the_simulator_refuses_only_what_is_physically_impossible(build_world):
     """Without the model's rule book the human stacks blue twice (the model forbids it, the
     physics does not); a hand that holds a prop cannot take another, nor pour with a pot it
-    does not hold; with the rule book the model refuses, with its `when:`."""
+    does not hold (tests/test_coffee.py); with the rule book the model refuses, with its `when:`."""
     from testbed.app.rules import with_rules
-    from testbed.sim.world import HumanAction
+    from testbed.sim.world import HumanCommand
 
     world = build_world("cube_stacking", seed=2)
     world.perform("place blue")
@@ -170,17 +126,11 @@ def test_the_simulator_refuses_only_what_is_physically_impossible(build_world):
     assert world.task_state().stack == ("cube_blue",)
     assert not [e for e in world.events if e.kind == "refused"]
     with_rules(world)
-    world.submit(HumanAction("place blue"))
+    world.submit(HumanCommand("place blue"))
     world.run_until_idle()
     (refused,) = [e.message for e in world.events if e.kind == "refused"]
     assert "stack: {lacks: cube_blue}" in refused and "cube_stacking" in refused
 
-    coffee = build_world("coffee_making")
-    with pytest.raises(BadInput, match="pot in hand"):
-        coffee.human.start("pour water")
-    coffee.perform("grasp spoon")
-    with pytest.raises(BadInput, match="a free hand"):
-        coffee.human.start("grasp cup")
 
 
 def test_a_prop_the_arm_holds_cannot_be_taken(build_world):
@@ -284,3 +234,17 @@ def test_a_new_task_written_as_data_alone_goes_through_every_tool(tmp_path, task
     assert scenario["passed"], scenario
     corrections = [s for s in scenario["steps"] if s["expected_correction"]]
     assert corrections and all(s["correction"] for s in corrections)
+
+
+def test_every_shipped_task_validates():
+    """`testbed task validate` exits 0 on every task that ships, bear scenarios included."""
+    from testbed.authoring.validate import validate
+    from testbed.errors import EXIT_OK
+    from testbed.tasks.loader import available_tasks
+
+    shipped = available_tasks()
+    assert {"bear_play", "coffee_making", "cube_stacking", "milk_tea", "table_setting", "tabletop",
+            "two_cups"} <= set(shipped)
+    for name in shipped:
+        report = validate(TASKS / name)
+        assert report.exit_code == EXIT_OK, "\n".join(report.lines())

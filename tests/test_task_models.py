@@ -228,11 +228,33 @@ CUBE_FAULTS = {
 }
 
 
-@pytest.mark.parametrize("task, case", [("coffee_making", c) for c in sorted(COFFEE_FAULTS)]
-                         + [("cube_stacking", c) for c in sorted(CUBE_FAULTS)])
+#: Faults of the milk-tea task's substances, mixtures and containers (a task file alone).
+MILK_TEA_FAULTS = {
+    "undeclared_supply": (lambda d: d["props"][0].update(supplies="coffee"),
+                          ["props[0] (teapot).supplies", "a substance of the task", "'coffee'"]),
+    "undeclared_content": (lambda d: d["props"][2].update(content="soup"), ["props[2] (cup).content", "'soup'"]),
+    "empty_as_a_substance": (lambda d: d["substances"].update(empty={"colour": "white", "form": "liquid"}),
+                             ["substances.empty", "a name other than empty"]),
+    "bad_colour": (lambda d: d["substances"]["tea"].update(colour=[2, 0, 0]), ["substances.tea.colour", "0..1"]),
+    "bad_form": (lambda d: d["substances"]["tea"].update(form="gas"), ["substances.tea.form", "'gas'"]),
+    "mixture_of_nothing": (lambda d: d["mixtures"][0].update(of=["tea", "honey"]),
+                           ["mixtures[0].of[1]", "'honey'"]),
+    "mixture_made_of_itself": (lambda d: d["mixtures"].append({"of": ["milk_tea", "tea"], "gives": "milk"}),
+                               ["mixtures", "out of itself"]),
+    "pour_from_a_solid": (lambda d: d["substances"]["tea"].update(form="solid"),
+                          ["actions[1] (pour tea).target", "a prop that supplies a liquid"]),
+    "content_value_undeclared": (lambda d: d["model"]["features"]["content"]["values"].append("soup"),
+                                 ["model.features.content.values", "'soup'"]),
+}
+
+
+FAULTS = {"coffee_making": COFFEE_FAULTS, "cube_stacking": CUBE_FAULTS, "milk_tea": MILK_TEA_FAULTS}
+
+
+@pytest.mark.parametrize("task, case", [(task, c) for task, faults in FAULTS.items() for c in sorted(faults)])
 def test_a_faulty_model_is_one_message_naming_the_file_and_each_field(task_copy, task, case):
     path = task_copy(task)
-    change, fragments = (COFFEE_FAULTS if task == "coffee_making" else CUBE_FAULTS)[case]
+    change, fragments = FAULTS[task][case]
     _edit(path, change)
     with pytest.raises(BadInput) as err:
         models_of(load_task(path))

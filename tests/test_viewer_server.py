@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from testbed.app.loop import App
-from testbed.sim.world import HumanAction
+from testbed.sim.world import HumanCommand
 from testbed.viewer.probe import ViserProbe
 from testbed.viewer.server import Viewer
 from testbed.viewer.state import ChooseTask, Reset
@@ -62,7 +62,7 @@ def test_mirrored_pose_matches_the_world_within_a_millimetre(served):
     app, viewer = served("cube_stacking")
     probe = ViserProbe(viewer.url)
     try:
-        app.world.submit(HumanAction("place blue"))
+        app.world.submit(HumanCommand("place blue"))
         while not app.world.idle:
             app.tick(1 / 30)
         _tick(app, 0.5)
@@ -79,7 +79,7 @@ def test_clients_join_late_and_leave(served):
     app, viewer = served("cube_stacking")
     first, second = ViserProbe(viewer.url), ViserProbe(viewer.url)
     try:
-        app.world.submit(HumanAction("place red"))
+        app.world.submit(HumanCommand("place red"))
         _tick(app, 1.0)
         assert first.snapshot().pose_updates > 0 and second.snapshot().pose_updates > 0
         first.close()

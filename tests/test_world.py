@@ -7,7 +7,7 @@ import pybullet as p
 import pytest
 
 from testbed.errors import BadInput
-from testbed.sim.world import PHYSICS_HZ, HumanAction, World
+from testbed.sim.world import PHYSICS_HZ, HumanCommand, World
 
 NAMES = {"robot", "table", "cup", "pot", "spoon", "coffee_can", "cube_blue", "cube_green", "cube_red",
          "hand_left", "hand_right", "bear", "ball", "toy_car"}
@@ -37,10 +37,10 @@ def test_fixed_physics_rate_and_queued_commands(build_world):
     from testbed.app.rules import with_rules
 
     world = with_rules(build_world("cube_stacking"))  # the task's model decides what is allowed
-    world.submit(HumanAction("place blue"))
+    world.submit(HumanCommand("place blue"))
     with pytest.raises(BadInput, match="place nothing"):
-        world.submit(HumanAction("place nothing"))  # unknown: refused at once
-    world.submit(HumanAction("place blue"))  # known, but impossible once blue is stacked
+        world.submit(HumanCommand("place nothing"))  # unknown: refused at once
+    world.submit(HumanCommand("place blue"))  # known, but impossible once blue is stacked
     world.step(PHYSICS_HZ)
     assert world.time == pytest.approx(1.0)
     assert ("started", "place blue") in [(e.kind, e.message) for e in world.events]

@@ -10,7 +10,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from testbed.perception.objects import AppearanceModel, SceneGeometry, calibrate_appearance, content_colour
+from testbed.perception.objects import (
+    AppearanceModel,
+    SceneGeometry,
+    calibrate_appearance,
+    content_colour,
+)
 from testbed.sim.world import World
 
 

@@ -23,7 +23,7 @@ import numpy as np
 from testbed.app.loop import Agent
 from testbed.errors import BadInput, Problem
 from testbed.hbkn.actions import HumanAction
-from testbed.hbkn.bear_commands import BearBody, Look, Outcome, button_action
+from testbed.hbkn.bear_commands import BearBody, BehaviourOutcome, Look, button_action
 from testbed.hbkn.bear_mind import STEP_SECONDS, WAIT_FOR_OBJECT, BearMind
 from testbed.hbkn.bear_view import panel
 from testbed.hbkn.store import HBKNStore, check_name
@@ -93,7 +93,7 @@ class BearAgent(Agent):
     def _body(self) -> BearBody:
         bear = self.world.bear
         done = bear.outcome
-        outcome = None if done is None else Outcome(done.behaviour, done.target, done.touched, done.grasped,
+        outcome = None if done is None else BehaviourOutcome(done.behaviour, done.target, done.touched, done.grasped,
                                                       done.released, done.reached, done.refused)
         return BearBody(self._bear_busy(), bear.held, outcome, bear.can_reach)
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 from testbed.app.loop import LOOP_HZ, Agent, step_world
 from testbed.app.rules import with_rules
 from testbed.errors import BadInput
-from testbed.sim.world import PHYSICS_HZ, HumanAction, RobotAssist, World
+from testbed.sim.world import PHYSICS_HZ, HumanCommand, RobotAssist, World
 from testbed.tasks.spec import Task
 
 SETTLE_SECONDS = 0.6
@@ -51,7 +51,7 @@ class Headless:
         for _ in range(int(round(seconds * PHYSICS_HZ))):
             self._step()
 
-    def perform(self, command: str | HumanAction | RobotAssist, timeout: float = 90.0,
+    def perform(self, command: str | HumanCommand | RobotAssist, timeout: float = 90.0,
                 settle: float = SETTLE_SECONDS) -> None:
         """Do one command (a human action's name, or a robot assist) and wait for the scene.
 
@@ -59,7 +59,7 @@ class Headless:
         or one that is physically impossible."""
         world = self.world
         if isinstance(command, str):
-            command = HumanAction(command)
+            command = HumanCommand(command)
         seen = len(world.events)
         world.submit(command)
         end = world.time + timeout

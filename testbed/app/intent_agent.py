@@ -21,11 +21,11 @@ import numpy as np
 from testbed.app.loop import Agent
 from testbed.app.perception_agent import PerceptionAgent
 from testbed.app.readings import reading_from
+from testbed.intent.compiled import LearnedPolicy, learned_policy
 from testbed.intent.scene_reading import SceneReading
 from testbed.intent.state_tracker import StateTracker
 from testbed.intent.suggest import Suggestion, suggest
 from testbed.intent.task_model import TaskModel, models_of
-from testbed.intent.compiled import LearnedPolicy, learned_policy
 from testbed.sim.world import RobotAssist, World
 from testbed.viewer.state import SuggestionView
 

@@ -12,11 +12,11 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
-from testbed.contract.camera import CameraFrame
 from testbed.app.rules import with_rules
+from testbed.contract.camera import CameraFrame
 from testbed.errors import BadInput
 from testbed.intent.scenario_steps import check_scenario
-from testbed.sim.world import PHYSICS_HZ, HumanAction, RobotAssist, World
+from testbed.sim.world import PHYSICS_HZ, HumanCommand, RobotAssist, World
 from testbed.tasks.loader import available_tasks, load_task
 from testbed.tasks.scenario import Scenario
 from testbed.viewer.state import (
@@ -31,7 +31,7 @@ from testbed.viewer.state import (
     Reset,
     SetSpeed,
     StatusView,
-    Step,
+    StepOnce,
     SuggestionView,
     ViewState,
 )
@@ -201,7 +201,7 @@ class App:
         steps = [s for s in self.scenario.steps if s.human or s.robot]
         if self._cursor < len(steps):
             step = steps[self._cursor]
-            world.submit(HumanAction(step.human) if step.human else RobotAssist.for_action(world.task, step.robot))
+            world.submit(HumanCommand(step.human) if step.human else RobotAssist.for_action(world.task, step.robot))
             self._cursor += 1
         elif self.replay:
             if self._script_done_at is None:
@@ -233,7 +233,7 @@ class App:
             self.playing = True
         elif isinstance(command, Pause):
             self.playing = False
-        elif isinstance(command, Step):
+        elif isinstance(command, StepOnce):
             self._step_once = True
         elif isinstance(command, Reset):
             self._load(self._task_file)
@@ -246,7 +246,7 @@ class App:
         elif isinstance(command, SetSpeed):
             self.speed = float(command.speed)
         elif isinstance(command, DoHumanAction):
-            self.world.submit(HumanAction(command.action))
+            self.world.submit(HumanCommand(command.action))
         elif isinstance(command, ApproveAssist):
             if self.assist is None:
                 raise BadInput("assist", "a robot assist to approve, but none is proposed")

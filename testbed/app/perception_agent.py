@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections import deque
 
+from testbed.app.appearance import appearance_for, scene_geometry
 from testbed.app.loop import Agent
 from testbed.perception.objects import ObjectLayer
 from testbed.perception.observation import Observation, Perception
@@ -17,7 +18,6 @@ from testbed.perception.pipeline import GestureReader
 from testbed.sim.world import World
 from testbed.tasks.motions import motion
 from testbed.tasks.spec import Task
-from testbed.app.appearance import appearance_for, scene_geometry
 
 
 def grasp_hints(task: Task) -> dict[str, tuple[str, ...]]:

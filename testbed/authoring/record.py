@@ -33,13 +33,13 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from testbed.tasks.digest import scene_digest
 from testbed.batch.local import SerialPool
 from testbed.batch.pool import Pool
 from testbed.batch.scheduler import run_jobs
 from testbed.errors import BadInput, Problem
 from testbed.intent.demonstrator import demonstrate
 from testbed.intent.task_model import TaskModel
+from testbed.tasks.digest import scene_digest
 from testbed.tasks.spec import Task
 
 RATE_HZ = 5.0

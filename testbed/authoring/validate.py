@@ -84,7 +84,7 @@ class Mismatch:
 
 
 @dataclass
-class Stage:
+class ValidationStage:
     number: int
     ran: bool = False
     findings: list[Finding] = field(default_factory=list)
@@ -103,7 +103,7 @@ class Stage:
 class Report:
     path: str
     task: str | None
-    stages: list[Stage]
+    stages: list[ValidationStage]
     mismatches: list[Mismatch] = field(default_factory=list)
     trials: int = 0
     steps_checked: int = 0
@@ -143,7 +143,7 @@ class Report:
 def validate(path: str | Path, physical: bool = False, trials: int = 1, seed: int = 0, out: Path | None = None,
              workers: int = 1, demonstrations: tuple[str, ...] | None = None) -> Report:
     file = str(task_path(path))
-    stages = [Stage(1), Stage(2), Stage(3)]
+    stages = [ValidationStage(1), ValidationStage(2), ValidationStage(3)]
     report = Report(file, None, stages)
     stages[0].ran = True
     try:
@@ -192,7 +192,7 @@ def validate(path: str | Path, physical: bool = False, trials: int = 1, seed: in
     return report
 
 
-def _check_model(model: TaskModel, stage: Stage) -> None:
+def _check_model(model: TaskModel, stage: ValidationStage) -> None:
     """What is worth knowing of a sound model: states from which a demonstrated task's goal
     cannot be reached (the default policy stops there), demonstrations not recorded yet."""
     task = model.task
@@ -206,16 +206,22 @@ def _check_model(model: TaskModel, stage: Stage) -> None:
             stage.notes.append(f"{model.name}/{name}: not recorded yet (testbed task record)")
 
 
-def _check_scenarios(task: Task, stage: Stage) -> None:
-    """Each scenario beside the task, read with its kind's schema (intention or bear)."""
+def _check_scenarios(task: Task, stage: ValidationStage) -> None:
+    """Each scenario beside the task, read with its kind's schema (intention or bear); an
+    intention scenario's steps also walked through the task's models (a step a model forbids
+    where the steps before it lead is a fault, with the model's message)."""
     from testbed.hbkn.bear_scenario import load_bear_scenario
+    from testbed.intent.scenario_steps import check_scenario
     from testbed.tasks.scenario import load_scenario, scenario_kind
 
     folder = Path(task.path).parent / "scenarios"
     for path in sorted(folder.glob("*.yaml")) if folder.is_dir() else ():
-        load = load_bear_scenario if scenario_kind(path) == "bear" else load_scenario
+        bear = scenario_kind(path) == "bear"
         try:
-            load(path)
+            if bear:
+                load_bear_scenario(path)
+            else:
+                check_scenario(load_scenario(path))
         except BadInput as err:
             if err.source == str(path):
                 stage.findings += [Finding(str(path), p) for p in err.problems]

@@ -67,7 +67,9 @@ def run(args: argparse.Namespace) -> int:
         check_address(args.ray_address)  # at once, before any job: Ray's own connect retries for minutes
     out = output_dir(args.out)
 
-    from testbed.batch.backends import make_pool  # light; the pools import their libraries when made
+    from testbed.batch.backends import (
+        make_pool,  # light; the pools import their libraries when made
+    )
     from testbed.sweep.runner import sweep
     from testbed.sweep.summary import table
 

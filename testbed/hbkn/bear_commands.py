@@ -1,7 +1,7 @@
 """What crosses between the bear's mind and its body: the body's state in, commands out.
 
 The mind (bear_mind.py) is told, each time step, what the bear knows of itself (`BearBody`,
-with the `Outcome` of its last behaviour) and answers with `Look` and `Perform` commands; the
+with the `BehaviourOutcome` of its last behaviour) and answers with `Look` and `Perform` commands; the
 app's agent carries them to the simulated bear. `BearAct` records what the mind asked for.
 A viewer button's payload becomes a human action through `button_action`.
 """
@@ -19,7 +19,7 @@ from testbed.hbkn.constants import BEHAVIOURS
 
 
 @dataclass(frozen=True)
-class Outcome:
+class BehaviourOutcome:
     """What the bear's last behaviour physically did (its body reports it)."""
 
     behaviour: str
@@ -43,7 +43,7 @@ class BearBody:
 
     busy: bool
     held: str | None
-    outcome: Outcome | None
+    outcome: BehaviourOutcome | None
     can_reach: Callable[[np.ndarray, float], bool]
 
 

@@ -29,7 +29,12 @@ from typing import Any
 import numpy as np
 
 from testbed.errors import BadInput, Problem
-from testbed.intent.constants import DEMONSTRATION_THRESHOLD, GAMMA, LAMBDA, N_DEMONSTRATIONS
+from testbed.intent.constants import (
+    DEMONSTRATION_THRESHOLD,
+    GAMMA,
+    LAMBDA,
+    N_DEMONSTRATIONS,
+)
 from testbed.intent.demonstrator import DemonstrationScript, Imperfection
 from testbed.intent.encoders import Cue, StateEncoder
 from testbed.intent.features import (
@@ -42,12 +47,17 @@ from testbed.intent.features import (
     ordered_stacks,
 )
 from testbed.intent.mdp import Action, State
-from testbed.intent.state_space import MAX_STATES, CompiledAction, StateSpace, enumerate_states, reorder
+from testbed.intent.state_space import (
+    MAX_STATES,
+    CompiledAction,
+    StateSpace,
+    enumerate_states,
+    reorder,
+)
 from testbed.intent.symbolic import SymbolicTask
 from testbed.tasks.lines import locate
 from testbed.tasks.motions import MOTIONS, motion
-from testbed.tasks.spec import DeclaredModel, FeatureSpec, Task
-from testbed.tasks.spec import Action as TaskAction
+from testbed.tasks.spec import DeclaredModel, FeatureSpec, Task, TaskAction
 
 #: The most states a message lists by name.
 LISTED = 12

@@ -30,7 +30,7 @@ from testbed.sim.poses import from_euler, upright, yaw_of
 from testbed.sim.stage import Stage
 from testbed.sim.trajectory import wrap_near
 from testbed.tasks.motions import MOTIONS, motion
-from testbed.tasks.spec import Action
+from testbed.tasks.spec import TaskAction
 
 #: The gesture a hand closes into, and carries a prop with, when the task's action names none
 #: (each action's `gesture` in the task file: Table 1's Hold for the cup, GripTrans the pot ...).
@@ -101,7 +101,7 @@ class SimulatedHuman:
     rng: np.random.Generator
     spread: float = 1.0  # 0 gives the nominal motion every time
     script: Script | None = None
-    action: Action | None = None
+    action: TaskAction | None = None
     variation: Variation = field(default_factory=Variation)
     history: list[ActionRecord] = field(default_factory=list)
 
@@ -153,7 +153,7 @@ class SimulatedHuman:
 
     # ------------------------------------------------------------------ what is physically possible
 
-    def _check_physics(self, a: Action) -> None:
+    def _check_physics(self, a: TaskAction) -> None:
         """Refuse what no hand can do, whatever a task allows: reach a prop beyond the arm's
         length, take a prop with a hand that holds another, take one that another hand (or the
         arm, or the bear) holds or that fell off the table, act with a prop the hand does not
@@ -190,7 +190,7 @@ class SimulatedHuman:
 
     # ------------------------------------------------------------------ scripts
 
-    def _script(self, a: Action) -> Iterator[Motion]:
+    def _script(self, a: TaskAction) -> Iterator[Motion]:
         """The motion's script (its registry entry's parts, each one of BLOCKS), in the
         action's gesture or, where it names none, the motion's."""
         entry = motion(a.motion)
@@ -390,28 +390,28 @@ class SimulatedHuman:
 # each takes the human, the action and its gesture, and yields the motion's movements.
 
 
-def _grasp(human: SimulatedHuman, a: Action, gesture: str | None, hold: bool) -> Iterator[Motion]:
+def _grasp(human: SimulatedHuman, a: TaskAction, gesture: str | None, hold: bool) -> Iterator[Motion]:
     yield from human.grasp(human.stage.props[a.target], hold=hold, gesture=gesture)
 
 
-def _put_down(human: SimulatedHuman, a: Action, gesture: str | None, to: str | None = None) -> Iterator[Motion]:
+def _put_down(human: SimulatedHuman, a: TaskAction, gesture: str | None, to: str | None = None) -> Iterator[Motion]:
     yield from human.put_down(human.stage.props[a.target], to or a.to, carry=gesture)
 
 
-def _pour(human: SimulatedHuman, a: Action, gesture: str | None) -> Iterator[Motion]:
+def _pour(human: SimulatedHuman, a: TaskAction, gesture: str | None) -> Iterator[Motion]:
     yield from human.pour(human.stage.props[a.target], human.stage.props[a.into], gesture)
 
 
-def _spoon(human: SimulatedHuman, a: Action, gesture: str | None) -> Iterator[Motion]:
+def _spoon(human: SimulatedHuman, a: TaskAction, gesture: str | None) -> Iterator[Motion]:
     props = human.stage.props
     yield from human.spoon(props[a.target], props[a.source], props[a.into], gesture)
 
 
-def _behaviour(human: SimulatedHuman, a: Action, gesture: str | None) -> Iterator[Motion]:
+def _behaviour(human: SimulatedHuman, a: TaskAction, gesture: str | None) -> Iterator[Motion]:
     yield from behaviours.perform(human, a.behaviour, human.stage.props[a.target])
 
 
-def _rest(human: SimulatedHuman, a: Action, gesture: str | None) -> Iterator[Motion]:
+def _rest(human: SimulatedHuman, a: TaskAction, gesture: str | None) -> Iterator[Motion]:
     phase = Phase(gesture or "Empty", STOP)
     yield from human.rest(phase=phase)
     yield Wait(0.3 + human.variation.pause, phase)

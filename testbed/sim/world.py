@@ -64,7 +64,7 @@ VISUAL_REACH = 0.2
 
 
 @dataclass(frozen=True)
-class HumanAction:
+class HumanCommand:
     """Command: the simulated human performs a task action (`place blue`, `Pu toy_car`)."""
 
     name: str
@@ -100,7 +100,7 @@ class BearBehaviour:
 
 
 @dataclass(frozen=True)
-class Event:
+class WorldEvent:
     """Something the world reports to whoever drives it: refused commands, finished actions."""
 
     time: float
@@ -118,7 +118,7 @@ class World:
         self.static_bodies = static_bodies or {}  # the camera's copies of the STATIC bodies
         self.props = {p_.name: bodies[p_.name] for p_ in task.props}
         self.camera = camera
-        self.events: list[Event] = []
+        self.events: list[WorldEvent] = []
         self.queue: deque = deque()
         #: The task's rule book, set by whoever drives the world (the app: the intention models'
         #: `when:`): called with each human action before it starts, it raises BadInput for one
@@ -238,7 +238,7 @@ class World:
             self.containers.step(DT, held)
             while self.containers.events:
                 container, what, source = self.containers.events.pop(0)
-                self.events.append(Event(self.time, "content", f"{what} into {container} from {source}"))
+                self.events.append(WorldEvent(self.time, "content", f"{what} into {container} from {source}"))
 
     def advance(self, seconds: float, on_frame=None) -> None:
         """Step for `seconds`; render a frame whenever the camera is due and pass it on."""
@@ -272,21 +272,21 @@ class World:
         """Queue a command; it starts when its actor is free. A command that can never run
         (an unknown action) raises BadInput at once; one that is impossible when its turn
         comes (a cube not on top) becomes a 'refused' event."""
-        if isinstance(command, HumanAction) and " ".join(command.name.split()) not in self.task.actions:
+        if isinstance(command, HumanCommand) and " ".join(command.name.split()) not in self.task.actions:
             raise BadInput(f"action {command.name!r}", Problem(
                 "action", f"an action of task {self.task.name} ({', '.join(self.task.actions)})",
                 repr(command.name)))
-        if not isinstance(command, (HumanAction, RobotAssist, BearBehaviour)):
-            raise BadInput("command", Problem("command", "a HumanAction, RobotAssist or BearBehaviour",
+        if not isinstance(command, (HumanCommand, RobotAssist, BearBehaviour)):
+            raise BadInput("command", Problem("command", "a HumanCommand, RobotAssist or BearBehaviour",
                                               type(command).__name__))
         self.queue.append(command)
 
     def perform(self, action: str, timeout: float = 60.0, on_frame=None) -> None:
         """Do one human action now and step until the world is idle (BadInput if refused)."""
         self._start_human(action)
-        self.events.append(Event(self.time, "started", action))
+        self.events.append(WorldEvent(self.time, "started", action))
         self.run_until_idle(timeout, on_frame)
-        self.events.append(Event(self.time, "finished", action))
+        self.events.append(WorldEvent(self.time, "finished", action))
 
     def _drain(self) -> None:
         pending = deque()
@@ -298,13 +298,13 @@ class World:
                 continue
             try:
                 self._start(command)
-                self.events.append(Event(self.time, "started", _describe(command)))
+                self.events.append(WorldEvent(self.time, "started", _describe(command)))
             except BadInput as err:
-                self.events.append(Event(self.time, "refused", err.message))
+                self.events.append(WorldEvent(self.time, "refused", err.message))
         self.queue = pending
 
     def _actor(self, command):
-        if isinstance(command, HumanAction):
+        if isinstance(command, HumanCommand):
             return self.human
         if isinstance(command, RobotAssist):
             return self.robot
@@ -319,7 +319,7 @@ class World:
         self.human.start(name)
 
     def _start(self, command) -> None:
-        if isinstance(command, HumanAction):
+        if isinstance(command, HumanCommand):
             self._start_human(command.name)
         elif isinstance(command, RobotAssist):
             if self.robot is None:
@@ -330,7 +330,7 @@ class World:
                 raise BadInput("bear behaviour", Problem("bear", f"a bear in task {self.task.name}", "none"))
             self.bear.start(command.behaviour, command.target)
         else:
-            raise BadInput("command", Problem("command", "a HumanAction, RobotAssist or BearBehaviour",
+            raise BadInput("command", Problem("command", "a HumanCommand, RobotAssist or BearBehaviour",
                                               type(command).__name__))
 
     # ------------------------------------------------------------------ sensing
@@ -362,7 +362,7 @@ class World:
 
 
 def _describe(command) -> str:
-    if isinstance(command, HumanAction):
+    if isinstance(command, HumanCommand):
         return command.name
     if isinstance(command, RobotAssist):
         return f"robot: {command.prop} to {command.to}"

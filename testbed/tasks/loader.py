@@ -20,11 +20,10 @@ from pydantic import TypeAdapter, ValidationError
 from testbed.errors import BadInput, Problem
 from testbed.paths import URDF_DIR, tasks_dir
 from testbed.tasks.lines import locate
-from testbed.tasks.problems import problem_of
 from testbed.tasks.motions import TaskView, check_action
+from testbed.tasks.problems import problem_of
 from testbed.tasks.spec import (
     NAMED_COLOURS,
-    Action,
     ActionSpec,
     AreasSpec,
     CameraSpec,
@@ -35,10 +34,18 @@ from testbed.tasks.spec import (
     SubstanceSpec,
     TableSpec,
     Task,
+    TaskAction,
     TaskFile,
     rgba,
 )
-from testbed.tasks.substances import EMPTY, Mixture, Substance, Substances, cycle, ingredients
+from testbed.tasks.substances import (
+    EMPTY,
+    Mixture,
+    Substance,
+    Substances,
+    cycle,
+    ingredients,
+)
 from testbed.tasks.urdf_extent import UrdfError, urdf_extent
 
 TASK_FILE = "task.yaml"
@@ -347,14 +354,14 @@ def _overlap(a: np.ndarray, b: np.ndarray, tolerance: float = 1e-3) -> bool:
 
 
 def _expand_actions(path: Path, s: dict[str, Any], substances: Substances,
-                    problems: list[Problem]) -> tuple[dict[str, Action], dict[str, list[Action]]]:
+                    problems: list[Problem]) -> tuple[dict[str, TaskAction], dict[str, list[TaskAction]]]:
     """The concrete actions by name, and each file's own actions (an intention model's).
 
     Two files may both declare an action (`stop`) if they agree on what the human does; what
     each file's model says of it (`when`, `then`, `says`, `cue`) is its own."""
     view = TaskView({p[2].name: p[2] for p in s["props"]}, s["places"], substances)
-    actions: dict[str, Action] = {}
-    by_file: dict[str, list[Action]] = {}
+    actions: dict[str, TaskAction] = {}
+    by_file: dict[str, list[TaskAction]] = {}
     for origin in s["actions"]:
         spec: ActionSpec = origin[2]
         where = _where(origin, path, "actions")
@@ -378,7 +385,7 @@ def _expand_actions(path: Path, s: dict[str, Any], substances: Substances,
             cue = spec.cue
             if cue is not None:
                 cue = dataclasses.replace(cue, near=fill(cue.near), prop=fill(cue.prop))
-            action = Action(name=" ".join(name.split()), motion=spec.motion, target=target, to=spec.to,
+            action = TaskAction(name=" ".join(name.split()), motion=spec.motion, target=target, to=spec.to,
                             into=spec.into, source=spec.source, behaviour=spec.behaviour,
                             gesture=spec.gesture, says=says, when=fill(dict(spec.when)),
                             then=fill(dict(spec.then)), cue=cue, assist=spec.assist,
@@ -397,7 +404,7 @@ def _expand_actions(path: Path, s: dict[str, Any], substances: Substances,
     return actions, by_file
 
 
-def _performed(action: Action) -> tuple:
+def _performed(action: TaskAction) -> tuple:
     """What the simulated human does for an action (two files declaring one must agree)."""
     return (action.motion, action.target, action.to, action.into, action.source, action.behaviour, action.gesture)
 

@@ -29,7 +29,7 @@ from typing import TYPE_CHECKING, Any
 from testbed.errors import Problem
 
 if TYPE_CHECKING:  # pragma: no cover
-    from testbed.tasks.spec import Action, PropSpec
+    from testbed.tasks.spec import PropSpec, TaskAction
     from testbed.tasks.substances import Substances
 
 #: Every field an action may give a motion; each motion takes those in its `params`.
@@ -56,7 +56,7 @@ class TaskView:
     substances: Substances
 
 
-Check = Callable[["Action", TaskView, str], list[Problem]]
+Check = Callable[["TaskAction", TaskView, str], list[Problem]]
 
 
 @dataclass(frozen=True)
@@ -77,7 +77,7 @@ class MotionEntry:
 
 
 def _supplies(form: str, key: str) -> Check:
-    def check(action: Action, task: TaskView, where: str) -> list[Problem]:
+    def check(action: TaskAction, task: TaskView, where: str) -> list[Problem]:
         prop = task.props[getattr(action, key)]
         if prop.supplies is not None and task.substances.form(prop.supplies) == form:
             return []
@@ -89,7 +89,7 @@ def _supplies(form: str, key: str) -> Check:
 
 
 def _container(key: str) -> Check:
-    def check(action: Action, task: TaskView, where: str) -> list[Problem]:
+    def check(action: TaskAction, task: TaskView, where: str) -> list[Problem]:
         if task.props[getattr(action, key)].content is not None:
             return []
         return [Problem(f"{where}.{key}", "a container (a prop with a content)", repr(getattr(action, key)))]
@@ -97,7 +97,7 @@ def _container(key: str) -> Check:
     return check
 
 
-def _stackable(action: Action, task: TaskView, where: str) -> list[Problem]:
+def _stackable(action: TaskAction, task: TaskView, where: str) -> list[Problem]:
     if task.props[action.target].stackable:
         return []
     return [Problem(f"{where}.target", "a stackable prop", repr(action.target))]
@@ -143,7 +143,7 @@ def motion(name: str) -> MotionEntry:
     return MOTIONS[name]
 
 
-def check_action(action: Action, task: TaskView, where: str) -> list[Problem]:
+def check_action(action: TaskAction, task: TaskView, where: str) -> list[Problem]:
     """Every fault of one concrete action: an unknown motion, a missing or extra parameter,
     a prop or place that does not exist, what the motion's own check finds."""
     entry = MOTIONS.get(action.motion)

@@ -36,7 +36,7 @@ _STRICT = ConfigDict(extra="forbid", frozen=True)
 
 
 @dataclass(config=_STRICT)
-class Step:
+class ScenarioStep:
     human: str | None = None
     robot: str | None = None
     expect: str | None = None
@@ -48,7 +48,7 @@ class ScenarioFile:
     task: str
     seed: int = 0
     description: str = ""
-    steps: list[Step] = Field(default_factory=list)
+    steps: list[ScenarioStep] = Field(default_factory=list)
 
 
 @dataclass(frozen=True)
@@ -58,7 +58,7 @@ class Scenario:
     task: Task
     seed: int
     description: str
-    steps: tuple[Step, ...]
+    steps: tuple[ScenarioStep, ...]
 
 
 def scenario_kind(path: str | Path) -> str:

@@ -314,7 +314,7 @@ class TaskFile:
 
 
 @dataclass(frozen=True)
-class Action:
+class TaskAction:
     """One concrete action of the vocabulary, e.g. `place blue` -> stack cube_blue on `stack`."""
 
     name: str
@@ -341,7 +341,7 @@ class DeclaredModel:
 
     file: str
     spec: ModelSpec
-    actions: tuple[Action, ...]
+    actions: tuple[TaskAction, ...]
     task_name: str
     files: tuple[str, ...] = ()  # the declaring file and every file it includes: what the model is made of
 
@@ -369,7 +369,7 @@ class Task:
     robot: AgentSpec | None
     bear: AgentSpec | None
     props: tuple[PropSpec, ...]
-    actions: dict[str, Action]
+    actions: dict[str, TaskAction]
     models: tuple[DeclaredModel, ...] = ()
     substances: Substances = dataclasses.field(default_factory=Substances)
     files: tuple[str, ...] = ()  # this task's file and every file it includes

@@ -39,7 +39,7 @@ from testbed.viewer.state import (
     RejectAssist,
     Reset,
     SetSpeed,
-    Step,
+    StepOnce,
     ViewState,
 )
 
@@ -175,7 +175,7 @@ class Viewer:
             play, pause, step, reset = (gui.add_button(t) for t in ("Play", "Pause", "Step", "Reset"))
             play.on_click(lambda e: self._put(Play(client_id=e.client_id)))
             pause.on_click(lambda e: self._put(Pause(client_id=e.client_id)))
-            step.on_click(lambda e: self._put(Step(client_id=e.client_id)))
+            step.on_click(lambda e: self._put(StepOnce(client_id=e.client_id)))
             reset.on_click(lambda e: self._put(Reset(client_id=e.client_id)))
             self._task_menu = gui.add_dropdown("Task", options=("tabletop",), initial_value="tabletop")
             self._task_menu.on_update(lambda e: self._choose_task(e))

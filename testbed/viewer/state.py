@@ -70,8 +70,8 @@ class Pause(Command):
 
 
 @dataclass(frozen=True)
-class Step(Command):
-    pass
+class StepOnce(Command):
+    """A press of "Step": advance the paused scene by one short step."""
 
 
 @dataclass(frozen=True)

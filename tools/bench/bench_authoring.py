@@ -25,9 +25,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
 
-from testbed.intent.compiled import compile_demonstration  # noqa: E402
 from testbed.authoring.record import plan_jobs, record  # noqa: E402
 from testbed.batch.backends import make_pool  # noqa: E402
+from testbed.intent.compiled import compile_demonstration  # noqa: E402
 from testbed.intent.task_model import models_of  # noqa: E402
 from testbed.machine import describe_machine  # noqa: E402
 from testbed.tasks.loader import load_task  # noqa: E402
