@@ -243,6 +243,11 @@ MILK_TEA_FAULTS = {
                                ["mixtures", "out of itself"]),
     "pour_from_a_solid": (lambda d: d["substances"]["tea"].update(form="solid"),
                           ["actions[1] (pour tea).target", "a prop that supplies a liquid"]),
+    "a_source_with_no_spout": (lambda d: d["props"][1].update(model="coffee_can.urdf"),
+                               ["props[1] (jug).model", "the links a source of a liquid needs (spout)",
+                                "coffee_can.urdf has no spout"]),
+    "a_container_with_no_mouth": (lambda d: d["props"][2].update(model="cube.urdf"),
+                                  ["props[2] (cup).model", "a container needs (content, opening)"]),
     "content_value_undeclared": (lambda d: d["model"]["features"]["content"]["values"].append("soup"),
                                  ["model.features.content.values", "'soup'"]),
 }

@@ -458,9 +458,9 @@ def _container_physics(task: Task, props: dict[str, Body]) -> ContainerPhysics:
             colour = tuple(p.getVisualShapeData(body.uid, physicsClientId=body.client)[0][7])
             containers[spec.name] = Container(body, spec.content, radius, colour)
         form = substances.form(spec.supplies) if spec.supplies is not None else None
-        if form == "liquid" and "spout" in body.links:
+        if form == "liquid":  # the loader checked it has SOURCE_LINKS' spout
             pourers[spec.name] = (body, spec.supplies)
-        if form == "solid" and "opening" in body.links:
+        elif form == "solid":
             sources[spec.name] = (body, radius, spec.supplies)
         if "bowl" in body.links:
             spoons[spec.name] = body

@@ -39,14 +39,16 @@ from testbed.tasks.spec import (
     rgba,
 )
 from testbed.tasks.substances import (
+    CONTAINER_LINKS,
     EMPTY,
+    SOURCE_LINKS,
     Mixture,
     Substance,
     Substances,
     cycle,
     ingredients,
 )
-from testbed.tasks.urdf_extent import UrdfError, urdf_extent
+from testbed.tasks.urdf_extent import UrdfError, urdf_extent, urdf_links
 
 TASK_FILE = "task.yaml"
 _ADAPTER = TypeAdapter(TaskFile)
@@ -244,6 +246,7 @@ def _check(path: Path, s: dict[str, Any], problems: list[Problem]) -> Task:
         except UrdfError as err:
             problems.append(Problem(f"{where}.model", "a readable URDF", f"{prop.model}: {err}"))
             continue
+        _check_links(prop, str(model), substances, where, problems)
         poly = ext.footprint(*prop.position, prop.yaw)
         if not (np.abs(poly) <= half + 1e-9).all():
             problems.append(Problem(f"{where}.position", f"a place where the whole prop stands on the "
@@ -268,6 +271,22 @@ def _check(path: Path, s: dict[str, Any], problems: list[Problem]) -> Task:
                 human=s["human"] or HumanSpec(), robot=s["robot"], bear=s["bear"],
                 props=tuple(props), actions=actions, models=tuple(models), substances=substances,
                 files=tuple(s["files"]))
+
+
+def _check_links(prop: PropSpec, model: str, substances: Substances, where: str, problems: list[Problem]) -> None:
+    """A container's model has the links its content shows on; a source's, those it gives from."""
+    needs = {}
+    if prop.content is not None:
+        needs["a container"] = CONTAINER_LINKS
+    form = substances.form(prop.supplies) if prop.supplies is not None else None
+    if form is not None:
+        needs[f"a source of a {form}"] = SOURCE_LINKS[form]
+    links = urdf_links(model)
+    for role, wanted in needs.items():
+        missing = [link for link in wanted if link not in links]
+        if missing:
+            problems.append(Problem(f"{where}.model", f"a model with the links {role} needs ({', '.join(wanted)})",
+                                    f"{prop.model} has no {', '.join(missing)}"))
 
 
 def _listed(names) -> str:

@@ -32,6 +32,11 @@ from dataclasses import dataclass, field
 EMPTY = "empty"
 #: How a substance is given: a liquid is poured from a spout, a solid spooned from an opening.
 FORMS = ("liquid", "solid")
+#: The links a container's model needs: the disc its content is painted on, its mouth.
+CONTAINER_LINKS = ("content", "opening")
+#: The links a source's model needs, by the form of what it supplies: a liquid's spout; a
+#: solid's mouth, and the surface a spoon dips to.
+SOURCE_LINKS = {"liquid": ("spout",), "solid": ("opening", "powder")}
 
 
 @dataclass(frozen=True)

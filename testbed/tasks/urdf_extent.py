@@ -133,3 +133,13 @@ def urdf_extent(path: str, base_link_only: bool = False) -> Extent:
         return Extent((0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
     pts = np.vstack(points)
     return Extent(tuple(pts.min(axis=0)), tuple(pts.max(axis=0)))
+
+
+@functools.lru_cache(maxsize=64)
+def urdf_links(path: str) -> tuple[str, ...]:
+    """The names of a URDF's links (what a container or a source must have). Raises UrdfError."""
+    try:
+        root = ET.parse(Path(path)).getroot()
+    except (ET.ParseError, OSError) as err:
+        raise UrdfError(f"not a readable URDF ({err})") from None
+    return tuple(link.get("name") for link in root.findall("link"))
