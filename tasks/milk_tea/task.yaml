@@ -44,6 +44,7 @@ model:
     hand: {kind: holds, values: [teapot, jug]}
   start: {content: empty, hand: free}
   goal: {content: milk_tea, hand: free}
+  learning: {trials: 40}           # recorded demonstrations: 40 trials of the one demonstrated task
   demonstrations:
     - name: tea_then_milk
       description: the teapot first, then the jug

@@ -32,6 +32,7 @@ model:
     right: {kind: content, of: right_cup, values: [empty, water]}
     hand: {kind: holds, values: [pot]}
   goal: {left: water, right: water, hand: free}
+  learning: {trials: 40}           # recorded demonstrations: 40 trials of the one demonstrated task
   demonstrations:
     - name: left_then_right
       description: one pour into each cup, the left one first

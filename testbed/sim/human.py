@@ -327,7 +327,7 @@ class SimulatedHuman:
         yield hand.move([*back, *hand.drive[3:]], self.variation.t(0.6 * RETREAT),
                         phase=Phase("Empty", TRANSPORT_EMPTY))
 
-    def pour(self, pot: Body, cup: Body, gesture: str = "GripTrans") -> Iterator[Motion]:
+    def pour(self, pot: Body, cup: Body, gesture: str) -> Iterator[Motion]:
         """Bring the spout over the cup, tilt the pot until what it holds runs, tilt back."""
         hand, v = self.hand, self.variation
         mouth = np.array(cup.link_pose("opening").position)
@@ -352,7 +352,7 @@ class SimulatedHuman:
         yield self.reach(hand, self.hold_point(pot), CARRY, phase=phase)
         yield Wait(0.2, Phase(gesture, STOP))
 
-    def spoon(self, spoon: Body, can: Body, cup: Body, gesture: str = "Spoon") -> Iterator[Motion]:
+    def spoon(self, spoon: Body, can: Body, cup: Body, gesture: str) -> Iterator[Motion]:
         """Dip the spoon into the can, carry the spoonful to the cup and turn it over."""
         hand, v = self.hand, self.variation
         can_mouth = np.array(can.link_pose("opening").position)
