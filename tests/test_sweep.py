@@ -29,6 +29,7 @@ from testbed.batch.backends import make_pool
 from testbed.batch.local import SerialPool
 from testbed.cli import main
 from testbed.errors import BadInput
+from testbed.report import charts
 from testbed.sweep import plot
 from testbed.sweep.grid import SweepJob, parse_noise, parse_seeds, plan
 from testbed.sweep.job import deterministic
@@ -130,8 +131,8 @@ def test_the_summary_table_and_the_plot():
     assert len(lines) == 4 and " 25.0 %" in lines[2] and "[" in lines[2]
     # the plot: each point in its scenario's colour where its rate is
     img = plot.draw(cells)
-    assert img.shape == (plot.HEIGHT, plot.WIDTH, 3)
-    blue, orange = np.array(plot.COLOURS[0]), np.array(plot.COLOURS[1])
+    assert img.shape == (charts.HEIGHT, charts.WIDTH, 3)
+    blue, orange = np.array(charts.COLOURS[0]), np.array(charts.COLOURS[1])
     assert _colour_near(img, blue, _point(cells, 1)) and _colour_near(img, orange, _point(cells, 2))
     assert not _colour_near(img, blue, _point(cells, 0, rate=0.2))  # below its interval: nothing drawn
 
@@ -141,7 +142,7 @@ def _point(cells: list[Cell], k: int, rate: float | None = None) -> tuple[int, i
     noises = sorted({c.noise for c in cells})
     span = (noises[-1] - noises[0]) or 0.1
     lo, hi = noises[0] - 0.06 * span, noises[-1] + 0.06 * span
-    x0, x1, y0, y1 = plot.LEFT, plot.WIDTH - plot.RIGHT, plot.HEIGHT - plot.BOTTOM, plot.TOP
+    x0, x1, y0, y1 = charts.LEFT, charts.WIDTH - charts.RIGHT, charts.HEIGHT - charts.BOTTOM, charts.TOP
     c = cells[k]
     return (round(x0 + (c.noise - lo) / (hi - lo) * (x1 - x0)), round(y0 + (c.rate if rate is None else rate) * (y1 - y0)))
 

@@ -1,34 +1,18 @@
 """A sweep's rows summed up: the pass rate per scenario and noise level, with its 95 % interval.
 
-The interval is Wilson's score interval for a binomial proportion (Wilson 1927; Agresti &
-Coull 1998 compare it with the others): with k passes of n runs and z = 1.96,
-
-    (k + z^2/2) / (n + z^2)  +-  z / (n + z^2) * sqrt(k (n - k) / n + z^2 / 4),
-
-which stays inside [0, 1] and is not empty at 0 or n passes (20 of 20 gives [0.839, 1]),
-where the normal approximation says [1, 1]. Runs that did not finish (an error) are counted
+The interval is Wilson's score interval (`report.intervals.wilson`: 20 of 20 gives
+[0.839, 1], where the normal approximation says [1, 1]). Runs that did not finish (an error) are counted
 apart and left out of the rate: they say nothing about the suggestions.
 """
 
 from __future__ import annotations
 
-import math
 import statistics
 from collections import Counter
 from dataclasses import asdict, dataclass
 from pathlib import PurePosixPath
 
-Z95 = 1.959963984540054
-
-
-def wilson(passed: int, runs: int, z: float = Z95) -> tuple[float, float]:
-    """The Wilson score interval of passed / runs (0, 1 when there are no runs)."""
-    if runs == 0:
-        return 0.0, 1.0
-    centre = (passed + z * z / 2) / (runs + z * z)
-    half = z / (runs + z * z) * math.sqrt(passed * (runs - passed) / runs + z * z / 4)
-    return max(0.0, centre - half), min(1.0, centre + half)
-
+from testbed.report.intervals import wilson
 
 def label(file: str) -> str:
     """`cube_stacking/fig10` for tasks/cube_stacking/scenarios/fig10.yaml, else the file's stem."""
