@@ -74,7 +74,7 @@ def test_an_idle_start_shows_the_plans_first_action_as_a_plain_suggestion(task):
     with Headless(load_task(task), 1, [perception, intent]) as run:
         run.advance(4.0)
         s = intent.current()
-        first = intent.active.learned.demonstration.script.plan[0]
+        first = intent.active.fitted.demonstration.script.plan[0]
         assert (s.action_name, s.off_plan, s.correction) == (first, False, None)
         assert all(w.tracker.steps == [] for w in intent.watches)
         assert intent.suggestion().correction is False

@@ -40,19 +40,21 @@ def _rule(may_import, never_loads, design: str) -> Rule:
 #: DESIGN.md's layers, bottom to top:
 #:
 #:     cli                                  the command line: composes everything
-#:     app  authoring  sweep  training      the app row: each composes the layers below, none
-#:                                          imports another (authoring and sweep run the app's loop)
+#:     app  authoring  sweep  evaluate      the app row: each composes the layers below, none
+#:     training                             imports another (authoring, sweep and evaluate run the
+#:                                          app's headless loop)
 #:     viewer                               mirrors the scene; never calls pybullet
-#:     perception  intent  hbkn             pure models: no pybullet, no viser
+#:     perception  intent  hbkn  predict    pure models: no pybullet, no viser (predict: the
+#:                                          predictor interface, on intent's compiled models)
 #:     sim                                  PyBullet: knows nothing of models or viewer
 #:     tasks  contract                      the bottom: task files, the types that cross layers
-#:     batch                                job infrastructure under sweep and authoring
+#:     batch  report                        job infrastructure and its figures, under the app row
 #:     errors  paths  machine               top-level modules every layer may use
 TOP_LEVEL = {"errors", "paths", "machine"}
 BOTTOM = TOP_LEVEL | {"tasks", "contract"}
-MODELS = {"perception", "intent", "hbkn"}
+MODELS = {"perception", "intent", "hbkn", "predict"}
 BELOW_THE_APPS = BOTTOM | {"sim"} | MODELS | {"viewer"}
-APP_ROW = {"app", "authoring", "sweep", "training"}
+APP_ROW = {"app", "authoring", "sweep", "evaluate", "training"}
 PHYSICS, BROWSER, NETWORKS, IMAGES = "pybullet", "viser", "torch", "cv2"
 HEAVY = {"numpy", PHYSICS, BROWSER, NETWORKS, IMAGES}
 
@@ -66,19 +68,27 @@ RULES: dict[str, Rule] = {
                    "task files: typed, validated specs, the bottom layer"),
     "batch": _rule({"errors"}, {PHYSICS, "ray"},
                    "infrastructure under sweep and authoring, importing nothing of the project but errors"),
+    "report": _rule({"errors"}, {PHYSICS, BROWSER, NETWORKS},
+                    "intervals and figures for batch runs, importing nothing of the project but errors"),
     "sim": _rule(BOTTOM, {BROWSER, NETWORKS}, "sim knows nothing of models or viewer"),
     "perception": _rule(BOTTOM, {PHYSICS, BROWSER}, "perception never imports pybullet or viser"),
     "intent": _rule(BOTTOM, {PHYSICS, BROWSER}, "intent never imports pybullet or viser"),
     "hbkn": _rule(BOTTOM, {PHYSICS, BROWSER}, "hbkn never imports pybullet or viser"),
+    "predict": _rule(BOTTOM | {"intent"}, {PHYSICS, BROWSER, NETWORKS},
+                     "predictors are pure models on intent's compiled ones: no pybullet, no viser, and torch "
+                     "only where a predictor is fitted"),
     "viewer": _rule(BOTTOM | MODELS, {PHYSICS},
                     "viewer never calls pybullet: it receives a scene description once and poses each tick"),
     "app": _rule(BELOW_THE_APPS, (), "the loop: composes the layers below, imports no sibling of its row"),
     "training": _rule(BELOW_THE_APPS, (), "composes sim and perception like app does, a sibling of app"),
     "authoring": _rule(BELOW_THE_APPS | {"batch", "app"}, (),
                        "the task tools: run the app's loop headless on batch's pools; no other sibling"),
-    "sweep": _rule(BELOW_THE_APPS | {"batch", "app"}, (),
+    "sweep": _rule(BELOW_THE_APPS | {"batch", "report", "app"}, (),
                    "batch runs of scenarios: run the app's loop on batch's pools; no other sibling"),
-    "cli": _rule(BELOW_THE_APPS | APP_ROW | {"batch"}, (), "on top: composes every layer"),
+    "evaluate": _rule(BELOW_THE_APPS | {"batch", "report", "app"}, (PHYSICS, BROWSER),
+                      "predictors scored on what perception recorded, on batch's pools; the scene (the app's "
+                      "headless loop) only for --in-scene, imported when such a job runs"),
+    "cli": _rule(BELOW_THE_APPS | APP_ROW | {"batch", "report"}, (), "on top: composes every layer"),
 }
 
 #: Private names of other libraries that our packages may touch (a name our own packages also

@@ -152,7 +152,7 @@ def test_the_human_stacks_a_fourth_cube_in_the_scene_and_perception_reads_it(tmp
         assert run.world.task_state().stack == ("cube_blue", "cube_green", "cube_red", "cube_yellow")
         watch = intent.active
         truth = watch.tracker.encoder.encode(reading_from_truth(run.world))
-    model = watch.learned.task_model
+    model = watch.fitted.model
     assert said == ["place blue", "place green", "place red", "place yellow", "stop"]
     assert watch.tracker.state == truth == model.task.state_index("blue, green, red, yellow")
     assert [model.task.actions[s.action].name for s in watch.tracker.steps] == [

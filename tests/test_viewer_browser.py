@@ -5,6 +5,7 @@ read (shading, shadows, a ground that is not white), and the suggestion panel is
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import re
 import shutil
@@ -224,3 +225,71 @@ def test_fig10_suggestions_appear_live_in_the_browser():
         finally:
             browser.close()
     assert one_whole_pass(), seen
+
+
+OUTSIDE_PREDICTOR = '''
+import numpy as np
+
+class PlanFollower:
+    """Written outside the package: the demonstrated plan's action on the plan, else uniform."""
+    name = "plan_follower"
+
+    def fit(self, task, episodes):
+        self.task, self.on_plan, s = task, {}, task.start
+        for a in task.plan:
+            self.on_plan[s] = a
+            s = int(task.successor[s, a])
+
+    def reset(self):
+        self.state = None
+
+    def observe(self, state, action, time):
+        self.state = state
+
+    def predict(self):
+        if self.state in self.on_plan:
+            p = np.zeros(self.task.n_actions)
+            p[self.on_plan[self.state]] = 1.0
+            return p
+        p = self.task.available(self.state).astype(float)
+        return p / p.sum()
+'''
+
+
+def test_a_predictor_written_outside_the_package_is_checked_evaluated_and_served_live(tmp_path):
+    """Nothing of testbed/ touched: a file in a temporary folder passes the interface checker,
+    gets leaderboard rows from `testbed evaluate`, and suggests in the browser's scene (its name
+    on the suggestion's source line)."""
+    from playwright.sync_api import sync_playwright
+
+    from testbed.intent.task_model import model_of
+    from testbed.predict.check import check_predictor
+    from testbed.predict.loading import load_predictor
+    from testbed.tasks.loader import load_task
+
+    (tmp_path / "follower.py").write_text(OUTSIDE_PREDICTOR)
+    spec = f"{tmp_path / 'follower.py'}:PlanFollower"
+    assert check_predictor(load_predictor(spec).make, model_of(load_task("cube_stacking"))) == []
+    evaluated = subprocess.run([sys.executable, "-m", "testbed.cli", "evaluate", "--predictors", spec, "--tasks",
+                                "cube_stacking", "--folds", "2", "--backend", "serial", "--out", str(tmp_path / "ev"),
+                                "--json"], capture_output=True, text=True, timeout=300)
+    assert evaluated.returncode == 0, evaluated.stderr
+    rows = [r for r in json.loads(evaluated.stdout)["leaderboard"] if r["predictor"] == "plan_follower"]
+    assert rows and all(r["top1"]["value"] > 0.8 and not r.get("error") for r in rows)
+    shown = None
+    with serving("view", "--task", "cube_stacking", "--predictor", spec, "--steps", "200000") as url, \
+            sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=CHROMIUM, args=FLAGS, headless=True)
+        try:
+            page = browser.new_page()
+            page.goto(url)
+            page.wait_for_selector("#suggestion", timeout=60_000)
+            deadline = time.time() + 120
+            while time.time() < deadline:
+                shown = page.inner_text("#suggestion")
+                if "plan_follower" in shown:
+                    break
+                time.sleep(0.5)
+        finally:
+            browser.close()
+    assert shown is not None and "plan_follower" in shown and "place the blue cube" in shown, shown

@@ -52,3 +52,20 @@ model:
            rate: 0.1}
         - {name: place red on blue before green and remove it, at: blue, do: [place red, remove red],
            rate: 0.2}
+  # Human populations (testbed evaluate --train-population A --test-population B): the
+  # imperfections each shows on the demonstrated plan, in place of the demonstration's own.
+  populations:
+    - name: careful
+      description: follows the demonstrated order, no detours
+      imperfections: []
+    - name: hasty
+      description: often grabs the wrong cube first, then puts it right
+      imperfections:
+        - {name: place the green cube first and remove it, at: empty, do: [place green, remove green], rate: 0.4}
+        - {name: place the red cube first and remove it, at: empty, do: [place red, remove red], rate: 0.3}
+        - {name: place red on blue before green and remove it, at: blue, do: [place red, remove red],
+           rate: 0.5}
+    - name: forgetful
+      description: now and then stops before the last cube
+      imperfections:
+        - {name: stop with the red cube still outside, at: "blue, green", do: [stop], rate: 0.3}

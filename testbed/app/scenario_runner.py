@@ -17,11 +17,12 @@ from dataclasses import asdict, dataclass
 from xml.etree import ElementTree as ET
 
 from testbed.app.headless import SETTLE_SECONDS, Headless
-from testbed.app.intent_agent import IntentAgent, ReadingNoise
+from testbed.app.intent_agent import IntentAgent
 from testbed.app.perception_agent import PerceptionAgent
 from testbed.app.readings import reading_from_truth
 from testbed.app.suggestion_log import SuggestionLog
 from testbed.errors import BadInput
+from testbed.intent.reading_noise import ReadingNoise
 from testbed.intent.scenario_steps import check_scenario
 from testbed.sim.world import RobotAssist
 from testbed.tasks.scenario import Scenario
@@ -51,7 +52,7 @@ class ScenarioResult:
     path: str
     task: str
     seed: int
-    method: str
+    method: str  # the predictor that suggested (irl, frequency, markov, FILE.py:Class ...)
     noise: float
     steps: tuple[StepResult, ...]
     seconds: float
@@ -93,13 +94,14 @@ def _states(intent: IntentAgent, world) -> tuple[str | None, str | None]:
     return name(watch.tracker.state), name(truth)
 
 
-def run_scenario(scenario: Scenario, method: str = "irl", noise: float = 0.0, noise_seed: int = 0,
+def run_scenario(scenario: Scenario, predictor: str = "irl", noise: float = 0.0, noise_seed: int = 0,
                  perception: PerceptionAgent | None = None, on_step=None) -> ScenarioResult:
-    """Run the scenario (BadInput before anything runs if a model forbids one of its steps)."""
+    """Run the scenario with `predictor` suggesting (testbed.predict.loading: a name, module:Class
+    or file.py:Class); BadInput before anything runs if a model forbids one of its steps."""
     check_scenario(scenario)
     started = time.perf_counter()
     perception = perception or PerceptionAgent()
-    intent = IntentAgent(perception, method, ReadingNoise(noise, noise_seed) if noise > 0 else None)
+    intent = IntentAgent(perception, predictor, ReadingNoise(noise, noise_seed) if noise > 0 else None)
     log = SuggestionLog(intent)
     results = []
     with Headless(scenario.task, scenario.seed, log.around([perception, intent])) as run:
@@ -135,6 +137,6 @@ def run_scenario(scenario: Scenario, method: str = "irl", noise: float = 0.0, no
             if on_step is not None:
                 on_step(result)
         simulated = run.world.time
-    return ScenarioResult(scenario.name, scenario.path, scenario.task.name, scenario.seed, method, noise,
+    return ScenarioResult(scenario.name, scenario.path, scenario.task.name, scenario.seed, predictor, noise,
                           tuple(results), time.perf_counter() - started, len(log.entries),
                           intent.noise.corrupted if intent.noise is not None else 0, simulated)

@@ -103,5 +103,5 @@ class _SuggestionRead(Agent):
         ms = (time.perf_counter() - self.log._arrived) * 1000.0
         watch, truth = intent.active, None
         if watch is not None and self.world is not None:
-            truth = (watch.learned.name, int(watch.tracker.encoder.encode(reading_from_truth(self.world))))
+            truth = (watch.fitted.name, int(watch.tracker.encoder.encode(reading_from_truth(self.world))))
         self.log.entries.append(Said(frame.time, s.action_name if s else None, bool(s and s.off_plan), truth, ms))

@@ -21,6 +21,7 @@ from testbed.errors import EXIT_BAD_INPUT, EXIT_CHECK_FAILED, BadInput, CheckFai
 #: any verb; a command imports only the module of its own verb (tests check the two agree).
 VERBS = {
     "act": "run human actions in a task's scene, a frame after each",
+    "evaluate": "intention models compared: next action, wrong steps, a leaderboard",
     "gestures": "gesture CNNs: train, eval, classify",
     "hbkn": "HBKN intention reading: replay actions, recognise behaviours",
     "irl": "linear-programming inverse RL (eq. 4) on an MDP file",

@@ -17,27 +17,31 @@ def add_server_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--read-only", action="store_true", help="hide the controls (for audiences)")
     parser.add_argument("--steps", type=int, default=None, help="exit after this many physics steps")
     parser.add_argument("--json", action="store_true", help="print one JSON summary when it exits")
+    parser.add_argument("--predictor", default="irl", metavar="PREDICTOR",
+                        help="who suggests: irl (default), frequency, markov, bayes, gru, oracle, uniform, "
+                             "package.module:Class or path/to/file.py:Class")
 
 
-def perception_for(viewer) -> list:
+def perception_for(viewer, predictor: str = "irl") -> list:
     """The perception agent (gestures and the object layer from the camera) and the intention
-    agent that reads it, their panels added to the viewer: every served scene has them."""
+    agent that reads it (with `predictor` suggesting), their panels added to the viewer: every
+    served scene has them."""
     from testbed.app.perception_agent import PerceptionAgent
     from testbed.viewer.perception_panel import PerceptionPanel
 
     viewer.add_panel(PerceptionPanel())
     perception = PerceptionAgent()
-    return [perception] + intention_for(viewer, perception)
+    return [perception] + intention_for(viewer, perception, predictor)
 
 
-def intention_for(viewer, perception) -> list:
-    """The intention agent (MDP states from perception, the IRL policy's suggestion, robot
+def intention_for(viewer, perception, predictor: str = "irl") -> list:
+    """The intention agent (MDP states from perception, the predictor's suggestion, robot
     assists to approve), its diagram panel added to the viewer."""
     from testbed.app.intent_agent import IntentAgent
     from testbed.viewer.intent_panel import IntentPanel
 
     viewer.add_panel(IntentPanel())
-    return [IntentAgent(perception)]
+    return [IntentAgent(perception, predictor)]
 
 
 def serve(args: argparse.Namespace, app, viewer) -> int:

@@ -24,6 +24,9 @@ def register(subparsers) -> None:
 
 def run(args: argparse.Namespace) -> int:
     scenario = load_scenario(args.scenario or tasks_dir() / DEMO)
+    from testbed.predict.loading import load_predictor
+
+    load_predictor(args.predictor)  # a predictor that does not load: exit 2 before any port is taken
     viewer = Viewer(host=args.host, port=args.port, read_only=args.read_only)
     try:
         # --- the teddy bear (HBKN intention reading): its agent in the loop, its panel in the viewer
@@ -31,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
         from testbed.viewer.hbkn_panel import HBKNPanel
 
         viewer.add_panel(HBKNPanel(viewer))
-        agents = perception_for(viewer) + [BearAgent()]
+        agents = perception_for(viewer, args.predictor) + [BearAgent()]
         # ---
         app = App(scenario.task.path, seed=scenario.seed, viewer=viewer, scenario=scenario, replay=True,
                   agents=agents)

@@ -24,8 +24,9 @@ def register(subparsers) -> None:
     sub.required = True
     p = sub.add_parser("run", help="perform a scenario's steps and check the suggestions")
     p.add_argument("files", nargs="+", type=Path, metavar="FILE", help="scenario files (YAML)")
-    p.add_argument("--method", choices=("irl", "frequency"), default="irl",
-                   help="the intention model's policy (default irl)")
+    p.add_argument("--predictor", "--method", dest="predictor", default="irl", metavar="PREDICTOR",
+                   help="who suggests: irl (default), frequency, markov, bayes, gru, oracle, uniform, "
+                        "package.module:Class or path/to/file.py:Class")
     p.add_argument("--perception-noise", type=float, default=0.0, metavar="RATE",
                    help="replace each frame's reading by a wrong one at this rate (seeded by the scenario)")
     p.add_argument("--junit", default=None, metavar="FILE.xml", help="also write a JUnit XML report")
@@ -55,7 +56,7 @@ def run(args: argparse.Namespace) -> int:
         else:
             perception = perception or PerceptionAgent()
             verbose = not args.json
-            result = run_scenario(scenario, args.method, args.perception_noise, scenario.seed, perception,
+            result = run_scenario(scenario, args.predictor, args.perception_noise, scenario.seed, perception,
                                   on_step=_printer(scenario) if verbose else None)
             doc, suite = result.to_dict(), result.junit()
             text = [f"{'PASS' if result.passed else 'FAIL'} {scenario.path} ({result.seconds:.0f} s)"]

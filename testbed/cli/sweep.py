@@ -31,7 +31,9 @@ def register(subparsers) -> None:
                    help="world and noise seeds, like 0-99 or 0-4,10 (default: each file's own seed)")
     p.add_argument("--perception-noise", default="0", metavar="RATES",
                    help="rates at which a frame's reading is replaced by a wrong one, like 0,0.05,0.1,0.2")
-    p.add_argument("--method", choices=("irl", "frequency"), default="irl", help="the policy (default irl)")
+    p.add_argument("--predictor", "--method", dest="predictor", default="irl", metavar="PREDICTOR",
+                   help="who suggests: irl (default), frequency, markov, bayes, gru, oracle, uniform, "
+                        "package.module:Class or path/to/file.py:Class")
     p.add_argument("--backend", choices=BACKENDS, default=None,
                    help="where jobs run (default: processes; ray with --ray-address)")
     p.add_argument("--ray-address", default=None, metavar="ADDR",
@@ -60,7 +62,7 @@ def run(args: argparse.Namespace) -> int:
         raise BadInput("--jobs", Problem("", "a whole number of at least 1", str(args.jobs)))
     if not args.job_timeout > 0:
         raise BadInput("--job-timeout", Problem("", "seconds, more than 0", str(args.job_timeout)))
-    jobs = plan(args.files, seeds, noises, args.method)
+    jobs = plan(args.files, seeds, noises, args.predictor)
     if backend == "ray" and args.ray_address is not None:
         from testbed.batch.ray_pool import check_address
 

@@ -22,9 +22,12 @@ def register(subparsers) -> None:
 
 def run(args: argparse.Namespace) -> int:
     task = load_task(args.task)  # a bad task is exit 2 before any port is taken
+    from testbed.predict.loading import load_predictor
+
+    load_predictor(args.predictor)  # a predictor that does not load: exit 2 before any port is taken
     viewer = Viewer(host=args.host, port=args.port, read_only=args.read_only)
     try:
-        app = App(task.path, seed=args.seed, viewer=viewer, agents=perception_for(viewer))
+        app = App(task.path, seed=args.seed, viewer=viewer, agents=perception_for(viewer, args.predictor))
     except BaseException:
         viewer.close()
         raise

@@ -33,7 +33,7 @@ import numpy as np
 from testbed.errors import BadInput, Problem
 from testbed.intent.demonstrator import demonstrate
 from testbed.intent.learn import learn
-from testbed.intent.recorded import load_trials, track
+from testbed.intent.recorded import RecordedTrial, load_trials, track
 from testbed.intent.task_model import Demonstration, TaskModel
 from testbed.tasks.digest import compile_digest, scene_digest
 from testbed.tasks.loader import load_task
@@ -151,9 +151,9 @@ def current(model: TaskModel, demonstration: str, source: str = "auto") -> dict 
     return None
 
 
-def recorded_episodes(model: TaskModel, demonstration: str) -> list[list]:
-    """The episodes perception saw in the recorded trials, if every trial was recorded in the
-    scene the model's task builds now (BadInput naming the file and the remedy otherwise)."""
+def checked_trials(model: TaskModel, demonstration: str) -> list[RecordedTrial]:
+    """The recorded trials, if every one was recorded in the scene the model's task builds
+    now (BadInput naming the file and the remedy otherwise)."""
     path = model.data_path(demonstration)
     trials = load_trials(path)
     scene = model_scene(model)[:SCENE_STAMP]
@@ -165,8 +165,13 @@ def recorded_episodes(model: TaskModel, demonstration: str) -> list[list]:
                      f"learned from another scene's; record them again (testbed task record {model.folder}), "
                      f"or learn from the symbolic demonstrator instead (`source` symbolic)",
             f"{len(foreign)} of {len(trials)} trials recorded in scene {', '.join(stamps)}"))
+    return trials
+
+
+def recorded_episodes(model: TaskModel, demonstration: str) -> list[list]:
+    """The episodes perception saw in the recorded trials (made in this scene: `checked_trials`)."""
     encoder = model.encoder(demonstration)
-    return [track(encoder, t)[0] for t in trials]
+    return [track(encoder, t)[0] for t in checked_trials(model, demonstration)]
 
 
 def compile_demonstration(model: TaskModel, name: str, source: str = "auto", force: bool = False,

@@ -42,14 +42,21 @@ def suggest(task: SymbolicTask, policy: Sequence[int] | np.ndarray, state: int,
             last_step: Step | Sequence[int] | None = None) -> Suggestion:
     """The suggestion for `state` under `policy`, checked against the human's `last_step`."""
     policy = np.asarray(policy, dtype=int)
-    action = int(policy[state])
+    planned = None if last_step is None else int(policy[int(last_step[0])])
+    return suggestion_for(task, state, int(policy[state]), last_step, planned)
+
+
+def suggestion_for(task: SymbolicTask, state: int, action: int, last_step: Step | Sequence[int] | None = None,
+                   planned: int | None = None) -> Suggestion:
+    """The suggestion of `action` in `state`; a correction when the human's `last_step` was not
+    the action `planned` for it (what was suggested in the state before it). Every predictor's
+    suggestion is derived this way, its most likely action standing for `action`."""
     name = task.actions[action].name
     text = task.wording[name]
     off_plan = False
     expected = correction = None
-    if last_step is not None:
-        prev, done, _ = (int(x) for x in last_step)
-        planned = int(policy[prev])
+    if last_step is not None and planned is not None:
+        done = int(last_step[1])
         if done != planned:
             off_plan = True
             expected = task.wording[task.actions[planned].name]

@@ -104,6 +104,7 @@ class TaskModel:
     keep: tuple[str, ...]  # props whose positions the cues and places need (besides the held one)
     preconditions: Mapping[str, Mapping[str, Any]] = field(default_factory=dict)  # action -> its when:, as written
     files: tuple[Path, ...] = ()  # the task files it was compiled from: the declaring file and its includes
+    populations: Mapping[str, tuple[Imperfection, ...]] = field(default_factory=dict)  # name -> its imperfections
 
     @property
     def folder(self) -> Path:
@@ -126,6 +127,13 @@ class TaskModel:
     @cached_property
     def _index(self) -> Mapping[int, int]:
         return MappingProxyType(self.space.index())
+
+    def population(self, name: str) -> tuple[Imperfection, ...]:
+        """A declared human population's imperfections (BadInput naming the ones there are)."""
+        if name not in self.populations:
+            raise BadInput(f"model {self.name}", Problem("population", f"one of the model's populations "
+                           f"({', '.join(self.populations) or 'none declared: see populations:'})", repr(name)))
+        return self.populations[name]
 
     def refusal(self, state: int, action: str) -> Problem | None:
         """Why the model does not allow `action` in `state` (None where it does): the
@@ -246,6 +254,8 @@ def compile_model(task: Task, declared: DeclaredModel) -> TaskModel:
     elif learn_from not in {d.name for d in spec.demonstrations}:
         report(Problem("model.learn_from", f"a demonstration of the model "
                        f"({', '.join(d.name for d in spec.demonstrations)})", repr(learn_from)))
+    populations = _populations(spec, demonstrations, learn_from, symbolic, space, features, by_name, names_of,
+                               problems)
     _check_self_loop_cues(actions, symbolic, report)
     if problems:
         raise BadInput(declared.file, locate(declared.file, _unique(problems)))
@@ -263,7 +273,7 @@ def compile_model(task: Task, declared: DeclaredModel) -> TaskModel:
     return TaskModel(declared.name, declared.task_name, Path(declared.file), features, space, symbolic,
                      MappingProxyType(demonstrations), learn_from, settings, cues, tuple(keep),
                      MappingProxyType({a.name: MappingProxyType(dict(a.when)) for a in actions}),
-                     tuple(Path(f) for f in declared.files or (declared.file,)))
+                     tuple(Path(f) for f in declared.files or (declared.file,)), MappingProxyType(populations))
 
 
 # --------------------------------------------------------------------------- features
@@ -556,40 +566,68 @@ def _demonstrations(spec, task: SymbolicTask, model_goal: frozenset[int], space,
                 twice = next(s for s in visited if visited.count(s) > 1)
                 report(Problem(f"{where}.plan", "a plan that visits each state once (repetitions are imperfections)",
                                f"state {names_of(twice)} twice"))
-        imperfections = []
-        reached = set(states or [])
-        for k, imp in enumerate(demo.imperfections):
-            iw = f"{where}.imperfections[{k}] ({imp.name})"
-            s = _state_ref(imp.at, task, space, features, by_name, f"{iw}.at", report)
-            if s is None:
-                continue
-            detour = _walk(imp.do, task, names, s, f"{iw}.do", names_of, report)
-            if detour is None:
-                continue
-            ends_with_stop = bool(imp.do) and names.get(imp.do[-1]) == task.stop
-            if not ends_with_stop and states is not None and detour[-1] not in states:
-                report(Problem(f"{iw}.do", "a detour that ends on the plan or with stop",
-                               f"it ends in state {names_of(detour[-1])}"))
-            reached |= set(detour)
-            imperfections.append((imp, s))
-        for imp, s in imperfections:
-            if s not in reached:
-                report(Problem(f"{where}.imperfections ({imp.name}).at", "a state the plan or a detour reaches",
-                               f"state {names_of(s)}"))
-        totals: dict[int, float] = {}
-        for imp, s in imperfections:
-            totals[s] = totals.get(s, 0.0) + imp.rate
-        for s, total in totals.items():
-            if total > 1.0 + 1e-12:
-                report(Problem(f"{where}.imperfections", "rates at one state summing to at most 1",
-                               f"{total:g} at state {names_of(s)}"))
+        imperfections = _imperfections(demo.imperfections, where, states, task, space, features, by_name, names,
+                                       names_of, report)
         if len(problems) > n_before or states is None or not goal:
             continue
         demo_task = task.with_goal(goal, name=f"{task.name} {demo.name}", description=demo.description)
-        script = DemonstrationScript(demo_task, tuple(demo.plan),
-                                     tuple(Imperfection(imp.name, s, tuple(imp.do), imp.rate)
-                                           for imp, s in imperfections))
+        script = DemonstrationScript(demo_task, tuple(demo.plan), imperfections)
         out[demo.name] = Demonstration(demo.name, demo.description, demo_task, script)
+    return out
+
+
+def _imperfections(specs, where: str, states: list[int] | None, task: SymbolicTask, space, features, by_name,
+                   names: dict[str, int], names_of, report) -> tuple[Imperfection, ...]:
+    """A plan's imperfections, each checked: its state, its detour step by step (ending on the
+    plan, whose `states` are given, or with stop), reached by the plan or a detour, the rates
+    at one state summing to at most 1."""
+    found = []
+    reached = set(states or [])
+    for k, imp in enumerate(specs):
+        iw = f"{where}.imperfections[{k}] ({imp.name})"
+        s = _state_ref(imp.at, task, space, features, by_name, f"{iw}.at", report)
+        if s is None:
+            continue
+        detour = _walk(imp.do, task, names, s, f"{iw}.do", names_of, report)
+        if detour is None:
+            continue
+        ends_with_stop = bool(imp.do) and names.get(imp.do[-1]) == task.stop
+        if not ends_with_stop and states is not None and detour[-1] not in states:
+            report(Problem(f"{iw}.do", "a detour that ends on the plan or with stop",
+                           f"it ends in state {names_of(detour[-1])}"))
+        reached |= set(detour)
+        found.append((imp, s))
+    for imp, s in found:
+        if s not in reached:
+            report(Problem(f"{where}.imperfections ({imp.name}).at", "a state the plan or a detour reaches",
+                           f"state {names_of(s)}"))
+    totals: dict[int, float] = {}
+    for imp, s in found:
+        totals[s] = totals.get(s, 0.0) + imp.rate
+    for s, total in totals.items():
+        if total > 1.0 + 1e-12:
+            report(Problem(f"{where}.imperfections", "rates at one state summing to at most 1",
+                           f"{total:g} at state {names_of(s)}"))
+    return tuple(Imperfection(imp.name, s, tuple(imp.do), imp.rate) for imp, s in found)
+
+
+def _populations(spec, demonstrations: Mapping[str, Demonstration], learn_from: str, task: SymbolicTask, space,
+                 features, by_name, names_of, problems: list[Problem]) -> dict[str, tuple[Imperfection, ...]]:
+    """Each declared human population: its imperfections, checked against the plan of the
+    demonstration the scene learns from (they replace that demonstration's)."""
+    out: dict[str, tuple[Imperfection, ...]] = {}
+    demo = demonstrations.get(learn_from)
+    if demo is None:
+        return out
+    names = {a.name: i for i, a in enumerate(task.actions)}
+    states = [st.state for st in task.run(demo.script.plan)] + [task.run(demo.script.plan)[-1].next_state]
+    for i, population in enumerate(spec.populations):
+        where = f"model.populations[{i}] ({population.name})"
+        if population.name in out:
+            problems.append(Problem(f"{where}.name", "a name no other population has", repr(population.name)))
+            continue
+        out[population.name] = _imperfections(population.imperfections, where, states, task, space, features,
+                                              by_name, names, names_of, problems.append)
     return out
 
 

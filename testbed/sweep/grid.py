@@ -19,7 +19,6 @@ from pathlib import Path
 from testbed.errors import BadInput, Problem
 from testbed.paths import PROJECT_ROOT
 
-METHODS = ("irl", "frequency")
 
 #: At most this many seeds in one --seeds argument: a typo like 0-1000000 is refused, not run.
 MAX_SEEDS = 100_000
@@ -92,7 +91,12 @@ def name_of(path: Path) -> str:
 
 
 def digest(scenario_file: Path, task_file: Path, method: str) -> str:
-    h = hashlib.sha256(f"{method}\n".encode())
+    """What a job's row was made from: the scenario and task files, and the predictor (for one
+    that does not ship, its source too: an edited predictor file is another predictor)."""
+    from testbed.predict.loading import load_predictor
+
+    spec = load_predictor(method)
+    h = hashlib.sha256(f"{method}\n".encode() if spec.shipped else f"{method} {spec.digest}\n".encode())
     for path in (scenario_file, task_file):
         h.update(Path(path).read_bytes())
     return h.hexdigest()[:16]
@@ -104,8 +108,9 @@ def plan(files: list[Path], seeds: tuple[int, ...] | None, noises: tuple[float, 
     bad one: nothing has run yet)."""
     from testbed.tasks.scenario import load_scenario
 
-    if method not in METHODS:
-        raise BadInput("method", Problem("", f"one of {', '.join(METHODS)}", repr(method)))
+    from testbed.predict.loading import load_predictor
+
+    load_predictor(method)  # a predictor that does not load: BadInput before any job
     if not files:
         raise BadInput("files", Problem("", "at least one scenario file", "none"))
     jobs = []

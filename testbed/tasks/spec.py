@@ -259,6 +259,17 @@ class DemonstrationSpec:
 
 
 @dataclass(config=_STRICT)
+class PopulationSpec:
+    """A population of humans (careful, hasty, forgetful): the imperfections, with their rates,
+    that its members show on the plan of the demonstration the scene learns from, in place of
+    that demonstration's own (`testbed evaluate --train-population A --test-population B`)."""
+
+    name: Identifier
+    description: str = ""
+    imperfections: list[ImperfectionSpec] = Field(default_factory=list)
+
+
+@dataclass(config=_STRICT)
 class LearningSpec:
     """How the model learns from its demonstrations (section 3.2); unset values take the
     intention model's constants (`testbed/intent/constants.py`)."""
@@ -290,6 +301,7 @@ class ModelSpec:
     states: list[StateSpec] = Field(default_factory=list)
     learning: LearningSpec = Field(default_factory=LearningSpec)
     learn_from: str | None = None
+    populations: list[PopulationSpec] = Field(default_factory=list)
 
 
 @dataclass(config=_STRICT)

@@ -36,13 +36,15 @@ def layout(layers: Sequence[int], width: int = WIDTH, height: int = HEIGHT) -> l
     return out
 
 
-def draw(numbers: Sequence[int], layers: Sequence[int], next_state: Sequence[int], current: int | None,
+def draw(numbers: Sequence[int], layers: Sequence[int], next_state: Sequence[int | None], current: int | None,
          reward: Sequence[float] | None = None) -> np.ndarray:
     """The diagram as an RGB image (HEIGHT x WIDTH x 3, uint8)."""
     img = np.full((HEIGHT, WIDTH, 3), 250, np.uint8)
     centres = layout(layers)
     scale = max((abs(r) for r in reward), default=0.0) if reward is not None else 0.0
     for s, s2 in enumerate(next_state):
+        if s2 is None:  # a predictor whose answer is not its state's alone: no arrow to draw
+            continue
         colour = YELLOW if s == current else GREY
         thick = 2 if s == current else 1
         (x, y), (x2, y2) = centres[s], centres[s2]

@@ -32,17 +32,20 @@ class IntentPanel(Panel):
         if text != self._last_text:
             self._text.content = text
             self._last_text = text
-        key = (data["model"], data["method"], current)
+        key = (data["model"], data["method"], current, data.get("suggested"))
         if key != self._last_key:
-            self._image.image = draw(data["numbers"], data["layers"], data["next"], current, data.get("reward"))
+            following = data.get("next") or [None] * len(data["numbers"])  # None: no per-state policy
+            self._image.image = draw(data["numbers"], data["layers"], following, current, data.get("reward"))
             self._last_key = key
 
     @staticmethod
     def describe(data: dict) -> str:
         current = data.get("state")
         name = data["states"][current] if current is not None else "not read yet"
-        action = data["policy"][current] if current is not None else "-"
-        lines = [f"**{html.escape(data['task'])}** · {data['method']} policy from {data['trials']} "
+        policy = data.get("policy")
+        action = (policy[current] if policy else data.get("suggested") or "-") if current is not None else "-"
+        what = f"{data['method']} policy" if policy else f"predictor {data.get('predictor', data['method'])}"
+        lines = [f"**{html.escape(data['task'])}** · {html.escape(what)} from {data['trials']} "
                  f"{data['source']} demonstrations",
                  f"**state** {html.escape(name)} → **{html.escape(action)}**"]
         if data.get("reward") is not None and current is not None:
