@@ -312,3 +312,18 @@ def test_a_wrong_step_played_in_the_scene_is_read_by_perception_flagged_and_reco
     (row,) = run_job(next(j for j in jobs if j.fold == 4))
     assert row["case"] == remove_blue and row["scene"] is True
     assert row["flagged"] and row["recovered"] and row["extra_steps"] == 0, row
+
+
+def test_each_predictor_is_fitted_for_the_scene_on_its_own():
+    """Two predictors of one module (oracle and uniform) fitted for the scene in one process are
+    two predictors, each from the model's recorded trials."""
+    from testbed.predict.fitting import fitted
+
+    oracle, uniform = (fitted(load_predictor(name), CUBES) for name in ("oracle", "uniform"))
+    assert oracle.source == uniform.source == "recorded" and oracle.trials == 100
+    answers = []
+    for fit in (oracle, uniform):
+        fit.predictor.reset()
+        fit.predictor.observe(CUBES.task.start, None, 0.0)
+        answers.append(fit.predictor.predict())
+    assert answers[0].max() == 1.0 and np.allclose(answers[1][answers[1] > 0], 1 / 4)

@@ -11,6 +11,7 @@ import re
 import shutil
 import subprocess
 import sys
+import textwrap
 import threading
 import time
 
@@ -227,47 +228,21 @@ def test_fig10_suggestions_appear_live_in_the_browser():
     assert one_whole_pass(), seen
 
 
-OUTSIDE_PREDICTOR = '''
-import numpy as np
-
-class PlanFollower:
-    """Written outside the package: the demonstrated plan's action on the plan, else uniform."""
-    name = "plan_follower"
-
-    def fit(self, task, episodes):
-        self.task, self.on_plan, s = task, {}, task.start
-        for a in task.plan:
-            self.on_plan[s] = a
-            s = int(task.successor[s, a])
-
-    def reset(self):
-        self.state = None
-
-    def observe(self, state, action, time):
-        self.state = state
-
-    def predict(self):
-        if self.state in self.on_plan:
-            p = np.zeros(self.task.n_actions)
-            p[self.on_plan[self.state]] = 1.0
-            return p
-        p = self.task.available(self.state).astype(float)
-        return p / p.sum()
-'''
-
-
 def test_a_predictor_written_outside_the_package_is_checked_evaluated_and_served_live(tmp_path):
     """Nothing of testbed/ touched: a file in a temporary folder passes the interface checker,
     gets leaderboard rows from `testbed evaluate`, and suggests in the browser's scene (its name
     on the suggestion's source line)."""
     from playwright.sync_api import sync_playwright
+    from test_predict import (
+        MINE,  # a predictor class in a file of its own, no part of testbed/
+    )
 
     from testbed.intent.task_model import model_of
     from testbed.predict.check import check_predictor
     from testbed.predict.loading import load_predictor
     from testbed.tasks.loader import load_task
 
-    (tmp_path / "follower.py").write_text(OUTSIDE_PREDICTOR)
+    (tmp_path / "follower.py").write_text(textwrap.dedent(MINE))
     spec = f"{tmp_path / 'follower.py'}:PlanFollower"
     assert check_predictor(load_predictor(spec).make, model_of(load_task("cube_stacking"))) == []
     evaluated = subprocess.run([sys.executable, "-m", "testbed.cli", "evaluate", "--predictors", spec, "--tasks",

@@ -14,29 +14,24 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from testbed.predict.interface import Episode, Predictor, PredictorTask, one_hot
+from testbed.predict.interface import Episode, PredictorTask, StatePredictor
+from testbed.predict.policies import PolicyPredictor
 from testbed.predict.task_view import symbolic_task
 
 
-class UniformPredictor(Predictor):
+class UniformPredictor(StatePredictor):
     name = "uniform"
 
     def fit(self, task: PredictorTask, episodes: Sequence[Episode]) -> None:
         self.task = task
         self.reset()
 
-    def reset(self) -> None:
-        self.state: int | None = None
-
-    def observe(self, state: int, action: int | None, time: float) -> None:
-        self.state = state
-
     def predict(self) -> np.ndarray:
         possible = self.task.available(self.state).astype(float)
         return possible / possible.sum()
 
 
-class OraclePredictor(Predictor):
+class OraclePredictor(PolicyPredictor):
     name = "oracle"
 
     def fit(self, task: PredictorTask, episodes: Sequence[Episode]) -> None:
@@ -46,16 +41,5 @@ class OraclePredictor(Predictor):
         for a in task.plan:  # the plan's own action wherever it passes
             self.policy[s] = a
             s = int(task.successor[s, a])
+        self.learned_by = "oracle"
         self.reset()
-
-    def reset(self) -> None:
-        self.state: int | None = None
-
-    def observe(self, state: int, action: int | None, time: float) -> None:
-        self.state = state
-
-    def predict(self) -> np.ndarray:
-        return one_hot(self.n_actions, int(self.policy[self.state]))
-
-    def state_policy(self) -> np.ndarray:
-        return self.policy

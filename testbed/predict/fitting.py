@@ -63,7 +63,8 @@ def fitted(spec: PredictorSpec, model: TaskModel, demonstration: str | None = No
         return Fitted(spec, model, demo, spec.make.from_compiled(learned), learned.source, learned.trials,
                       f"{learned.method} policy", learned.reward)
     source = resolve_source(model, demo.name, "auto")
-    key = (spec.digest, str(model.file), model.name, demo.name, inputs_digest(model, demo.name, source))
+    # the spec as asked for and its source: two classes of one module are two predictors
+    key = (spec.spec, spec.digest, str(model.file), model.name, demo.name, inputs_digest(model, demo.name, source))
     if key not in _FITTED:
         episodes = (recorded_episodes(model, demo.name) if source == "recorded"
                     else symbolic_episodes(model, demo.name))

@@ -101,6 +101,16 @@ class Predictor:
         raise NotImplementedError
 
 
+class StatePredictor(Predictor):
+    """A predictor whose answer depends on the current state alone: it remembers nothing else."""
+
+    def reset(self) -> None:
+        self.state: int | None = None
+
+    def observe(self, state: int, action: int | None, time: float) -> None:
+        self.state = state
+
+
 def transitions(episode: Episode) -> list[tuple[int, int, int]]:
     """An episode's (state, action, next_state) steps: consecutive observations joined by an action."""
     out = []

@@ -19,15 +19,15 @@ from testbed.intent.compiled import LearnedPolicy
 from testbed.intent.learn import learn
 from testbed.predict.interface import (
     Episode,
-    Predictor,
     PredictorTask,
+    StatePredictor,
     one_hot,
     transitions,
 )
 from testbed.predict.task_view import symbolic_task
 
 
-class PolicyPredictor(Predictor):
+class PolicyPredictor(StatePredictor):
     """A fixed policy's action in the current state, with probability 1."""
 
     name = "policy"
@@ -55,12 +55,6 @@ class PolicyPredictor(Predictor):
         out.policy, out.n_actions = np.asarray(learned.policy, int), learned.task.n_actions
         out.learned_by, out.reward = learned.method, learned.reward
         return out
-
-    def reset(self) -> None:
-        self.state = None
-
-    def observe(self, state: int, action: int | None, time: float) -> None:
-        self.state = state
 
     def predict(self) -> np.ndarray:
         return one_hot(self.n_actions, int(self.policy[self.state]))
