@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from irl_paper import coffee, stacking
@@ -78,3 +80,49 @@ def test_an_idle_start_shows_the_plans_first_action_as_a_plain_suggestion(task):
         assert (s.action_name, s.off_plan, s.correction) == (first, False, None)
         assert all(w.tracker.steps == [] for w in intent.watches)
         assert intent.suggestion().correction is False
+
+
+TEAM_SCENARIOS = Path(__file__).parent / "team_scenarios"
+
+
+def test_a_step_the_arm_takes_is_a_step_of_the_team_in_a_scenario():
+    """Issue 22: after the arm carries out the suggested correction, the next suggestion is the
+    plan again (it was flagged a correction, the human's rest while the arm worked read as a stop)."""
+    from testbed.app.scenario_runner import run_scenario
+    from testbed.tasks.scenario import load_scenario
+
+    result = run_scenario(load_scenario(TEAM_SCENARIOS / "arm_corrects.yaml"))
+    assert [(s.suggested, s.correction) for s in result.steps] == [
+        ("place blue", False), ("remove green", True), ("place blue", False), ("place green", False)]
+    assert result.passed, [s.message for s in result.steps if not s.ok]
+
+
+def test_an_approved_assist_is_a_step_of_the_team_in_the_app():
+    from testbed.app.loop import App
+    from testbed.viewer.state import ApproveAssist, DoHumanAction
+
+    perception = PerceptionAgent()
+    intent = IntentAgent(perception)
+    app = App("cube_stacking", seed=5, agents=[perception, intent])
+    try:
+        def settle(seconds=1.0):
+            app._advance(0.05)
+            while not app.world.idle:
+                app._advance(0.05)
+            app._advance(seconds)
+
+        app._advance(0.6)
+        app.apply(DoHumanAction("place green"))
+        settle(0.4)  # approved before the hand has rested long enough for a stop
+        s = intent.current()
+        assert (s.action_name, s.off_plan) == ("remove green", True)
+        assert app.assist == RobotAssist("cube_green", "home")
+        app.apply(ApproveAssist())
+        settle(2.0)  # longer than a stop's rest: the hand waited for the arm, it did not stop
+        s = intent.current()
+        assert (s.action_name, s.off_plan) == ("place blue", False)
+        assert [intent.active.tracker.task.actions[st.action].name for st in intent.active.tracker.steps] == [
+            "place green", "remove green"]
+        assert intent.active.session.last_by == "robot"
+    finally:
+        app.close()

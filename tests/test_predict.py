@@ -327,3 +327,33 @@ def test_each_predictor_is_fitted_for_the_scene_on_its_own():
         fit.predictor.observe(CUBES.task.start, None, 0.0)
         answers.append(fit.predictor.predict())
     assert answers[0].max() == 1.0 and np.allclose(answers[1][answers[1] > 0], 1 / 4)
+
+
+def test_what_follows_a_step_of_the_arm_is_never_a_correction():
+    """A step the arm takes is a step of the team: the human's wrong step is flagged, the arm's
+    (even one off the plan) is not, and the predictor is told both."""
+    from testbed.predict.session import Session
+    from testbed.predict.task_view import predictor_task, recorded_episodes, symbolic_task
+
+    task, episodes = predictor_task(CUBES), recorded_episodes(CUBES)
+    predictor = load_predictor("irl").make()
+    predictor.fit(task, episodes)
+    session, words = Session(predictor, task.n_actions), symbolic_task(task)
+    act = {name: k for k, name in enumerate(task.actions)}
+    state = task.start
+    session.observe(state, None, 0.0)
+
+    def step(name, by):
+        nonlocal state
+        state = int(task.successor[state, act[name]])
+        session.observe(state, act[name], 1.0, by)
+        return session.suggestion(words)
+
+    wrong = step("place green", "human")
+    assert wrong.off_plan and session.correction and wrong.action_name == "remove green"
+    back = step("remove green", "robot")
+    assert not back.off_plan and not session.correction and back.action_name == "place blue"
+    off = step("place red", "robot")  # the arm off the plan: still the team's step, not flagged
+    assert not off.off_plan and session.last_by == "robot" and off.action_name == "remove red"
+    again = step("place green", "human") if task.successor[state, act["place green"]] >= 0 else None
+    assert again is None or again.off_plan

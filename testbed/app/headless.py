@@ -40,7 +40,8 @@ class Headless:
     def __exit__(self, *exc) -> None:
         self.close()
 
-    def _step(self) -> None:
+    def step(self) -> None:
+        """One physics step; the camera renders when due and the agents tick at the loop rate."""
         step_world(self.world, self.agents)
         self._steps += 1
         if self._steps % TICK_STEPS == 0:
@@ -49,7 +50,7 @@ class Headless:
 
     def advance(self, seconds: float) -> None:
         for _ in range(int(round(seconds * PHYSICS_HZ))):
-            self._step()
+            self.step()
 
     def perform(self, command: str | HumanCommand | RobotAssist, timeout: float = 90.0,
                 settle: float = SETTLE_SECONDS) -> None:
@@ -63,11 +64,11 @@ class Headless:
         seen = len(world.events)
         world.submit(command)
         end = world.time + timeout
-        self._step()
+        self.step()
         while not world.idle:
             if world.time >= end:
                 raise TimeoutError(f"{command} still running after {timeout} s")
-            self._step()
+            self.step()
         refused = [e for e in world.events[seen:] if e.kind == "refused"]
         if refused:
             raise BadInput(f"action {getattr(command, 'name', command)!r}", refused[0].message)

@@ -9,7 +9,14 @@ changed last is the active one: its predictor's most likely action is the sugges
 correction (Fig. 10's yellow command) when the human's last step was not the one suggested
 before it. When the suggested action is one the arm can do (`assist: true` in the task file:
 placing or removing a cube) the agent proposes it as a robot assist, which a person approves
-in the browser. A predictor that fails (raises, or answers no distribution) is shown as
+in the browser. A step the arm takes is a step of the team: the arm knows which action its move
+carries out (`RobotArm.action`, its own state, not the simulator's ground truth of the human),
+and the step the tracker then explains with that action is told to the predictor as the arm's
+(`Session.observe(by="robot")`), so what follows it is never a correction; and while the arm
+works, and after its step until the human works again, the human's resting hand waits
+rather than stops. Scenario steps by the arm,
+an approved assist and an environment's arm (`testbed.envs`) all pass through here. A
+predictor that fails (raises, or answers no distribution) is shown as
 failed, with its message, and the scene goes on.
 
 `noise`: a seeded rate at which each frame's reading is replaced by a wrong one (a random
@@ -37,12 +44,18 @@ from testbed.sim.world import RobotAssist, World
 from testbed.viewer.state import SuggestionView
 
 
+ARM_CREDIT_SECONDS = 1.0
+"""How long after the arm's move ends a step with its action is still the arm's: the tracker's
+hold and a few frames."""
+
+
 @dataclass
 class _Watch:
     fitted: Fitted
     session: Session
     tracker: StateTracker
     changed_at: float = -1.0
+    arm_owes: str | None = None  # the action of the arm's move, until a step shows it
 
 
 class IntentAgent(Agent):
@@ -83,6 +96,22 @@ class IntentAgent(Agent):
             session = Session(fit.predictor, fit.demonstration.task.n_actions, self.spec.name)
             self.watches.append(_Watch(fit, session, StateTracker(model.encoder(fit.demonstration.name))))
         self._proposed_for = None
+        self._arm_was_busy = False
+
+    def _arm(self, now: float) -> bool:
+        """Whether the arm is at work now; a move that starts puts its action on every model's
+        account, and a move ended ARM_CREDIT_SECONDS ago with no step to show for it is cleared."""
+        arm = None if self.world is None else self.world.robot
+        busy = arm is not None and arm.busy
+        if busy and not self._arm_was_busy:
+            for watch in self.watches:
+                watch.arm_owes = arm.action
+        elif not busy and arm is not None and arm.finished_at is not None \
+                and now - arm.finished_at > ARM_CREDIT_SECONDS:
+            for watch in self.watches:
+                watch.arm_owes = None
+        self._arm_was_busy = busy
+        return busy
 
     def on_frame(self, frame) -> None:
         observation = self.perception.latest
@@ -91,16 +120,18 @@ class IntentAgent(Agent):
         reading = reading_from(observation)
         if self.noise is not None:
             reading = self.noise(reading)
+        arm_busy = self._arm(reading.time)
         for watch in self.watches:
             before = watch.tracker.state
-            steps = watch.tracker.feed(reading)
+            steps = watch.tracker.feed(reading, arm_busy)
             if watch.tracker.state != before and before is not None:
                 watch.changed_at = reading.time
             self._tell(watch, before, steps, reading.time)
 
     def _tell(self, watch: _Watch, before: int | None, steps, time: float) -> None:
-        """Hand the predictor what the tracker saw: each step it explained, or a state it holds
-        with no step (the start, a change no action explains)."""
+        """Hand the predictor what the tracker saw: each step it explained (the arm's, where it
+        is the action the arm's move owes), or a state it holds with no step (the start, a
+        change no action explains)."""
         if self.fault is not None:
             return
         try:
@@ -110,7 +141,12 @@ class IntentAgent(Agent):
             for step in steps:
                 if watch.session.state != step.state:  # an unexplained change came first
                     watch.session.observe(step.state, None, time)
-                watch.session.observe(step.next_state, step.action, time)
+                by = "human"
+                if watch.arm_owes is not None and watch.tracker.task.actions[step.action].name == watch.arm_owes:
+                    by, watch.arm_owes = "robot", None
+                watch.session.observe(step.next_state, step.action, time, by)
+                if by == "robot":
+                    watch.tracker.arm_stepped()
         except PredictorFault as fault:
             self.fault = fault
 

@@ -20,7 +20,10 @@ next_state) steps the model learns from and the suggestion is checked against:
   step only after some other step (or state change) since the start or the last stop. A
   human who has done nothing yet has taken no step, however long the hand rests, and a
   second rest with nothing done in between is the same pause. A recorded demonstration's end
-  marks it too (`close_trial`), if it was not seen already.
+  marks it too (`close_trial`), if it was not seen already. While the robot arm is at work
+  (`arm_busy`: the arm knows what it is doing) a resting hand is a human waiting for the
+  team, not a stop; and after a step of the arm's (`arm_stepped`) the human has to work
+  again before a rest is a stop, as at the start.
 """
 
 from __future__ import annotations
@@ -86,8 +89,9 @@ class StateTracker:
     def last_step(self) -> Step | None:
         return self.steps[-1] if self.steps else None
 
-    def feed(self, reading: SceneReading) -> list[Step]:
-        """One frame's reading; returns the steps it completed (usually none)."""
+    def feed(self, reading: SceneReading, arm_busy: bool = False) -> list[Step]:
+        """One frame's reading; returns the steps it completed (usually none). `arm_busy`: the
+        robot arm is carrying out a move (a resting hand then waits, it does not stop)."""
         self.frames += 1
         new: list[Step] = []
         s = self.encoder.encode(reading)
@@ -100,7 +104,7 @@ class StateTracker:
         else:
             new += self._hold(s, reading.time)
         self._record(new, reading.time)
-        cued = self._watch_cues(reading) + self._watch_stop(reading)
+        cued = self._watch_cues(reading) + self._watch_stop(reading, arm_busy)
         self._record(cued, reading.time)
         return new + cued
 
@@ -110,6 +114,11 @@ class StateTracker:
         stop = self.task.stop
         if any(st.action != stop for st in steps):
             self._worked = True
+
+    def arm_stepped(self) -> None:
+        """The last step was the arm's: the human waits for the team, and a rest is a stop
+        only once the human has worked again."""
+        self._worked, self._still_since = False, None
 
     def close_trial(self) -> Step | None:
         """The demonstration ended: a `stop` step where the task allows one."""
@@ -183,11 +192,11 @@ class StateTracker:
         return []
 
 
-    def _watch_stop(self, reading: SceneReading) -> list[Step]:
+    def _watch_stop(self, reading: SceneReading, arm_busy: bool = False) -> list[Step]:
         hand, previous = reading.hand, self._hand
         self._hand = hand
         free = reading.held is None and reading.gesture == "Empty" and hand is not None
-        if not (free and previous is not None and math.dist(hand, previous) <= STILL_PX):
+        if arm_busy or not (free and previous is not None and math.dist(hand, previous) <= STILL_PX):
             self._still_since = None
             return []
         if self._still_since is None:

@@ -8,7 +8,9 @@ to 1 (within `SUM_TOLERANCE`). A predictor that raises or answers anything else 
 
 The suggestion is the most likely action (ties to the lowest index); it is a correction when
 the human's last step was not the most likely action of the prediction before it
-(`intent.suggest.suggestion_for`), the same for every predictor.
+(`intent.suggest.suggestion_for`), the same for every predictor. A step the arm took is a
+step of the team (`by="robot"`): the predictor is told it like any other, and what comes
+after it is never a correction, as after the human's own corrective step in Fig. 10.
 """
 
 from __future__ import annotations
@@ -73,11 +75,15 @@ class Session:
         self.state: int | None = None
         self.before: np.ndarray | None = None  # the prediction before the last step
         self.last_step: tuple[int, int, int] | None = None
+        self.last_by: str | None = None  # who took the last step: 'human' or 'robot'
 
-    def observe(self, state: int, action: int | None, time: float) -> None:
+    def observe(self, state: int, action: int | None, time: float, by: str = "human") -> None:
+        """Tell the predictor a state (and the action that led there, taken `by` the human or
+        the robot arm)."""
         if action is not None and self.state is not None:
             self.before = self.predict()
             self.last_step = (self.state, action, state)
+            self.last_by = by
         call(self.name, self.predictor.observe, state, action, time)
         self.state = state
 
@@ -91,9 +97,13 @@ class Session:
 
     @property
     def correction(self) -> bool:
-        """Whether the last step left what was suggested before it."""
-        return self.last_step is not None and self.last_step[1] != self.planned
+        """Whether the human's last step left what was suggested before it (never the arm's)."""
+        return self.last_step is not None and self.last_by != "robot" and self.last_step[1] != self.planned
 
     def suggestion(self, task: SymbolicTask) -> Suggestion:
-        """What to show now: the most likely action, a correction if the last step left the plan."""
-        return suggestion_for(task, self.state, int(np.argmax(self.predict())), self.last_step, self.planned)
+        """What to show now: the most likely action, a correction if the human's last step left
+        the plan (a step of the arm's is the team's: checked against nothing)."""
+        action = int(np.argmax(self.predict()))
+        if self.last_by == "robot":
+            return suggestion_for(task, self.state, action)
+        return suggestion_for(task, self.state, action, self.last_step, self.planned)

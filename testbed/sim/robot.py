@@ -31,6 +31,14 @@ GRIP_FORCE = 40.0  # N per finger
 MAX_OPENING = 0.08  # m between the fingers
 TRAVEL_HEIGHT = 0.28  # gripper above the table top while carrying
 REACH = 0.80  # m from the base axis
+#: A pick-and-place, phase by phase, and how long each takes (s): always the same, wherever the
+#: prop and the goal are (the environments' symbolic mode times the arm's moves by them).
+MOVE_PHASES = ("open", "over the prop", "down to it", "close", "lift", "over the goal", "down to the goal",
+               "settle", "release", "up", "home")
+MOVE_SECONDS = (0.3, 1.6, 1.0, 0.6, 1.0, 1.6, 1.0, 0.2, 0.4, 0.8, 1.5)
+#: From the start of a move until the prop is let go at its goal, and until the arm is home.
+RELEASED_AFTER = sum(MOVE_SECONDS[:MOVE_PHASES.index("release") + 1])
+MOVE_TOTAL = sum(MOVE_SECONDS)
 
 
 @dataclass
@@ -64,6 +72,11 @@ class RobotArm:
     targets: JointTargets = field(default_factory=JointTargets)
     script: Script | None = None
     held: str | None = None
+    #: the task action the current move carries out (None when idle, or a move that is no action)
+    action: str | None = None
+    #: the last move's action and when it ended (simulated s): the arm knows what it did
+    last_action: str | None = None
+    finished_at: float | None = None
     gripper_target: np.ndarray = field(default_factory=lambda: np.zeros(3))
 
     def __post_init__(self) -> None:
@@ -90,6 +103,7 @@ class RobotArm:
     def tick(self, now: float) -> None:
         if self.script is not None and self.script.tick(now):
             self.script = None
+            self.last_action, self.action, self.finished_at = self.action, None, now
         names = ARM + FINGERS
         self.body.drive(names, [self.targets.positions[n] for n in names],
                         [self.targets.velocities[n] for n in names],
@@ -110,8 +124,9 @@ class RobotArm:
 
     # ------------------------------------------------------------------ commands
 
-    def start(self, prop: str, to: str) -> None:
-        """Pick `prop` and put it at place `to` ('home' is where it started)."""
+    def start(self, prop: str, to: str, action: str | None = None) -> None:
+        """Pick `prop` and put it at place `to` ('home' is where it started); `action`: the task
+        action this carries out, if any."""
         stage = self.stage
         where = f"robot assist {prop} -> {to}"
         if prop not in stage.props:
@@ -134,6 +149,7 @@ class RobotArm:
         if stage.task_state().areas[prop] == "held":
             raise BadInput(where, Problem("prop", f"{prop} free on the table", "it is held"))
         self.script = Script(where, self._pick_and_place(body, goal))
+        self.action = action
 
     def _pick_and_place(self, prop: Body, goal: np.ndarray) -> Iterator[Motion]:
         table = self.stage.table_height
@@ -142,20 +158,21 @@ class RobotArm:
         bottom_to_centre = float(pos[2] - prop.aabb()[0][2])
         yaw = self._grip_yaw(prop)
         phase = Phase(motion=TRANSPORT)
-        yield self._fingers(MAX_OPENING, 0.3)
-        yield CartesianMove(self, np.array([pos[0], pos[1], travel]), yaw, 1.6, phase)
-        yield CartesianMove(self, np.array([pos[0], pos[1], pos[2] + 0.004]), yaw, 1.0, phase)
-        yield self._fingers(0.0, 0.6)
+        t = dict(zip(MOVE_PHASES, MOVE_SECONDS))
+        yield self._fingers(MAX_OPENING, t["open"])
+        yield CartesianMove(self, np.array([pos[0], pos[1], travel]), yaw, t["over the prop"], phase)
+        yield CartesianMove(self, np.array([pos[0], pos[1], pos[2] + 0.004]), yaw, t["down to it"], phase)
+        yield self._fingers(0.0, t["close"])
         yield Do(lambda: setattr(self, "held", prop.name))
-        yield CartesianMove(self, np.array([pos[0], pos[1], travel]), yaw, 1.0, phase)
+        yield CartesianMove(self, np.array([pos[0], pos[1], travel]), yaw, t["lift"], phase)
         z = self.stage.support_height(goal, exclude=prop.name) + bottom_to_centre + 0.006
-        yield CartesianMove(self, np.array([goal[0], goal[1], travel]), yaw, 1.6, phase)
-        yield CartesianMove(self, np.array([goal[0], goal[1], z]), yaw, 1.0, phase)
-        yield Wait(0.2)
-        yield self._fingers(MAX_OPENING, 0.4)
+        yield CartesianMove(self, np.array([goal[0], goal[1], travel]), yaw, t["over the goal"], phase)
+        yield CartesianMove(self, np.array([goal[0], goal[1], z]), yaw, t["down to the goal"], phase)
+        yield Wait(t["settle"])
+        yield self._fingers(MAX_OPENING, t["release"])
         yield Do(lambda: setattr(self, "held", None))
-        yield CartesianMove(self, np.array([goal[0], goal[1], travel]), yaw, 0.8, phase)
-        yield JointMove(self.targets, ARM, np.array(HOME), 1.5, phase)
+        yield CartesianMove(self, np.array([goal[0], goal[1], travel]), yaw, t["up"], phase)
+        yield JointMove(self.targets, ARM, np.array(HOME), t["home"], phase)
         yield Do(lambda: setattr(self, "gripper_target", np.array(self.body.link_pose(GRIPPER_LINK).position)))
 
     def _fingers(self, opening: float, seconds: float) -> Motion:

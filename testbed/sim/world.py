@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from collections import deque
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -72,10 +72,14 @@ class HumanCommand:
 
 @dataclass(frozen=True)
 class RobotAssist:
-    """Command: the robot arm picks `prop` and puts it at `to` (a place name, or 'home')."""
+    """Command: the robot arm picks `prop` and puts it at `to` (a place name, or 'home').
+
+    `action` names the task action the move carries out, where it is one (`for_action`): the
+    intention agent credits the step it sees the arm take to the arm (a step of the team)."""
 
     prop: str
     to: str
+    action: str | None = field(default=None, compare=False)
 
     @classmethod
     def for_action(cls, task: Task, name: str) -> RobotAssist:
@@ -88,7 +92,7 @@ class RobotAssist:
             doable = sorted(n for n, a in task.actions.items() if a.target and motion(a.motion).arm)
             raise BadInput(f"robot action {name!r}", Problem(
                 "action", f"an action of the task the arm can do ({', '.join(doable) or 'none'})", repr(name)))
-        return cls(action.target, action.to if entry.arm == "to" and action.to else HOME)
+        return cls(action.target, action.to if entry.arm == "to" and action.to else HOME, action.name)
 
 
 @dataclass(frozen=True)
@@ -324,7 +328,7 @@ class World:
         elif isinstance(command, RobotAssist):
             if self.robot is None:
                 raise BadInput("robot assist", Problem("robot", f"a robot in task {self.task.name}", "none"))
-            self.robot.start(command.prop, command.to)
+            self.robot.start(command.prop, command.to, command.action or _assist_action(self.task, command))
         elif isinstance(command, BearBehaviour):
             if self.bear is None:
                 raise BadInput("bear behaviour", Problem("bear", f"a bear in task {self.task.name}", "none"))
@@ -367,6 +371,17 @@ def _describe(command) -> str:
     if isinstance(command, RobotAssist):
         return f"robot: {command.prop} to {command.to}"
     return f"bear: {command.behaviour} {command.target or ''}".strip()
+
+
+def _assist_action(task: Task, command: RobotAssist) -> str | None:
+    """The task action an arm's move carries out (None where no action does it)."""
+    for name, action in task.actions.items():
+        entry = motion(action.motion)
+        if action.target == command.prop and entry.arm is not None:
+            to = action.to if entry.arm == "to" and action.to else HOME
+            if to == command.to:
+                return name
+    return None
 
 
 def _load(client: int, field: str, model: str, task: Task, **kwargs) -> int:
