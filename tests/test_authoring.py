@@ -267,7 +267,7 @@ def test_the_shipped_compiled_models_are_up_to_date():
     from testbed.tasks.loader import load_task
 
     checked = 0
-    for name in ("coffee_making", "cube_stacking", "table_setting"):
+    for name in ("coffee_making", "cube_sorting", "cube_stacking", "table_setting"):
         task = load_task(name)
         for model in models_of(task):
             for demo in model.demonstrations:
@@ -276,5 +276,5 @@ def test_the_shipped_compiled_models_are_up_to_date():
                 doc = current(model, demo, "recorded")
                 assert doc is not None and doc["source"] == "recorded" and doc["trials"] == 100, path
                 checked += 1
-    assert checked == 5
+    assert checked == 6
 

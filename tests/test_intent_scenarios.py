@@ -36,6 +36,7 @@ def perception():
 # Every intention scenario that ships (the parametrized test below runs each one): a glob that
 # found fewer would silently run fewer.
 SHIPPED = {"coffee_making": {"stop_early", "task3", "water_before_coffee"},
+           "cube_sorting": {"arm_sorts_one"},
            "cube_stacking": {"fig10", "robot_assist", "two_wrong_in_a_row", "wrong_first_cube"},
            "table_setting": {"as_laid", "bowl_first", "cup_before_bowl", "cup_first"}}
 

@@ -243,8 +243,8 @@ def test_every_shipped_task_validates():
     from testbed.tasks.loader import available_tasks
 
     shipped = available_tasks()
-    assert {"bear_play", "coffee_making", "cube_stacking", "milk_tea", "table_setting", "tabletop",
-            "two_cups"} <= set(shipped)
+    assert {"bear_play", "coffee_making", "cube_sorting", "cube_stacking", "milk_tea", "table_setting",
+            "tabletop", "two_cups"} <= set(shipped)
     for name in shipped:
         report = validate(TASKS / name)
         assert report.exit_code == EXIT_OK, "\n".join(report.lines())

@@ -12,7 +12,8 @@ import yaml
 from testbed.errors import BadInput
 from testbed.tasks.loader import available_tasks, load_task
 
-SHIPPED = ["bear_play", "coffee_making", "cube_stacking", "milk_tea", "table_setting", "tabletop", "two_cups"]
+SHIPPED = ["bear_play", "coffee_making", "cube_sorting", "cube_stacking", "milk_tea", "table_setting", "tabletop",
+           "two_cups"]
 
 
 def test_every_shipped_task_is_listed_and_loads():

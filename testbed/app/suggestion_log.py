@@ -103,5 +103,8 @@ class _SuggestionRead(Agent):
         ms = (time.perf_counter() - self.log._arrived) * 1000.0
         watch, truth = intent.active, None
         if watch is not None and self.world is not None:
-            truth = (watch.fitted.name, int(watch.tracker.encoder.encode(reading_from_truth(self.world))))
+            # None while the scene is between two of the model's states (a cube in the hand,
+            # with no feature value for it): the ground truth has no state there
+            code = watch.tracker.encoder.encode(reading_from_truth(self.world))
+            truth = None if code is None else (watch.fitted.name, int(code))
         self.log.entries.append(Said(frame.time, s.action_name if s else None, bool(s and s.off_plan), truth, ms))
