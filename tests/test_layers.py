@@ -40,6 +40,7 @@ def _rule(may_import, never_loads, design: str) -> Rule:
 #: DESIGN.md's layers, bottom to top:
 #:
 #:     cli                                  the command line: composes everything
+#:     envs                                 Gymnasium / PettingZoo: the app's loop and the validator
 #:     app  authoring  sweep  evaluate      the app row: each composes the layers below, none
 #:     training                             imports another (authoring, sweep and evaluate run the
 #:                                          app's headless loop)
@@ -88,7 +89,10 @@ RULES: dict[str, Rule] = {
     "evaluate": _rule(BELOW_THE_APPS | {"batch", "report", "app"}, (PHYSICS, BROWSER),
                       "predictors scored on what perception recorded, on batch's pools; the scene (the app's "
                       "headless loop) only for --in-scene, imported when such a job runs"),
-    "cli": _rule(BELOW_THE_APPS | APP_ROW | {"batch", "report"}, (), "on top: composes every layer"),
+    "envs": _rule(BELOW_THE_APPS | {"app", "authoring", "batch", "report"}, (BROWSER,),
+                  "the Gymnasium and PettingZoo environments: the app's headless loop (physical mode) and the "
+                  "validator's checks, above the app row; never the browser"),
+    "cli": _rule(BELOW_THE_APPS | APP_ROW | {"batch", "report", "envs"}, (), "on top: composes every layer"),
 }
 
 #: Private names of other libraries that our packages may touch (a name our own packages also
