@@ -16,7 +16,13 @@ rules (`team_task.rules_digest`).
 
 from __future__ import annotations
 
-from testbed.envs.registry import env_id, make, parallel_env, register_shipped, registered_ids
+from testbed.envs.registry import (
+    env_id,
+    make,
+    parallel_env,
+    register_shipped,
+    registered_ids,
+)
 from testbed.envs.rules_digest import ENV_VERSION
 
 register_shipped()

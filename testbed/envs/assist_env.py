@@ -25,9 +25,16 @@ import numpy as np
 
 from testbed.envs.observations import ObservationLayout
 from testbed.envs.population import PopulationHuman
-from testbed.envs.rewards import CONFLICT_COST, GOAL_REWARD, REFUSED_COST, TIME_COST, Scores
+from testbed.envs.rewards import (
+    CONFLICT_COST,
+    GOAL_REWARD,
+    REFUSED_COST,
+    TIME_COST,
+    Scores,
+)
+from testbed.envs.rules_digest import ENV_VERSION
 from testbed.envs.symbolic_team import DRAWS, HUMAN, ROBOT, SymbolicTeam
-from testbed.envs.team_task import ENV_VERSION, TeamTask, load_team_task
+from testbed.envs.team_task import TeamTask, load_team_task
 from testbed.errors import BadInput, Problem
 
 MODES = ("symbolic", "physical")

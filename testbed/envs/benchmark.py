@@ -16,7 +16,13 @@ import time
 
 from testbed.batch.backends import make_pool
 from testbed.batch.scheduler import run_jobs
-from testbed.envs.baselines import FollowSuggestion, MaskedPPO, NoHelp, RandomMasked, episode
+from testbed.envs.baselines import (
+    FollowSuggestion,
+    MaskedPPO,
+    NoHelp,
+    RandomMasked,
+    episode,
+)
 from testbed.errors import BadInput, Problem
 from testbed.report.intervals import mean_interval, wilson
 

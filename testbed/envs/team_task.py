@@ -35,6 +35,7 @@ from testbed.tasks.loader import load_task
 from testbed.tasks.motions import motion
 from testbed.tasks.spec import Task
 
+
 @dataclass(frozen=True, eq=False)
 class TeamTask:
     """A task the arm and the simulated human do together."""
