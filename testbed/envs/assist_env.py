@@ -33,7 +33,7 @@ from testbed.envs.rewards import (
     Scores,
 )
 from testbed.envs.rules_digest import ENV_VERSION
-from testbed.envs.symbolic_team import DRAWS, HUMAN, ROBOT, SymbolicTeam
+from testbed.envs.symbolic_team import DRAWS, HUMAN, ROBOT, SymbolicTeam, uniform_draws
 from testbed.envs.team_task import TeamTask, load_team_task
 from testbed.errors import BadInput, Problem
 
@@ -71,6 +71,11 @@ class TeamLoop:
         self._prop_index = {p: k for k, p in enumerate(props)}
         self._free = np.array([[team.props[a] != p for a in team.assists] for p in props]
                               + [[True] * len(team.assists)], dtype=bool)
+        # every (state, prop in hand) mask at once, wait included
+        self._masks = np.ones((team.symbolic.n_states, len(props) + 1, len(team.assists) + 1), np.int8)
+        self._masks[:, :, :-1] = self._possible[:, None, :] & self._free[None, :, :]
+        self._only_wait = np.zeros(len(team.assists) + 1, np.int8)
+        self._only_wait[-1] = 1
         self.n_robot = len(self.assists) + 1  # the assist actions and wait
         self.n_human = team.symbolic.n_actions + 1  # every action and wait
         self.successor = team.symbolic.successor
@@ -78,14 +83,18 @@ class TeamLoop:
         self._alone: dict[int, float] = {}
         self._alone_env: AssistEnv | None = None
         self._alone_team: tuple | None = None
+        self._draws: tuple | None = None
         self.predictor = predictor
 
     def episode_draws(self, seed: int) -> tuple[np.ndarray, np.ndarray]:
         """An episode's uniform draws from its seed: the human's durations (per action, DRAWS
-        of them) and its imperfections (one per state). One generator per episode."""
-        task = self.team.symbolic
-        u = np.random.default_rng(seed).random(task.n_actions * DRAWS + task.n_states)
-        return u[:task.n_actions * DRAWS], u[task.n_actions * DRAWS:]
+        of them) and its imperfections (one per state); the last seed's are kept (the human
+        alone, with the same seed, draws the same)."""
+        if self._draws is None or self._draws[0] != seed:
+            task = self.team.symbolic
+            u = uniform_draws(seed, task.n_actions * DRAWS + task.n_states)
+            self._draws = (seed, u[:task.n_actions * DRAWS], u[task.n_actions * DRAWS:])
+        return self._draws[1], self._draws[2]
 
     def reset(self, seed: int, durations: np.ndarray | None = None) -> None:
         self.seed = seed
@@ -98,14 +107,13 @@ class TeamLoop:
     # ------------------------------------------------------------------ masks
 
     def robot_mask(self) -> np.ndarray:
+        """The arm's actions possible now: none while it is busy or reads no state, else the
+        assist actions the believed state allows on props not in the human's hand; wait always."""
         b = self.backend
-        mask = np.zeros(self.n_robot, np.int8)
-        mask[-1] = 1
         state = b.state
         if state is None or b.busy(ROBOT):
-            return mask
-        mask[:-1] = self._possible[state] & self._free[self._prop_index.get(b.human_held(), -1)]
-        return mask
+            return self._only_wait.copy()
+        return self._masks[state, self._prop_index.get(b.human_held(), -1)].copy()
 
     def human_mask(self) -> np.ndarray:
         b = self.backend
@@ -203,7 +211,8 @@ class TeamLoop:
     def _symbolic_alone(self, seed: int) -> float:
         """The human alone in the discrete-event model: no observations, no arm, to the end."""
         if self._alone_team is None:
-            self._alone_team = (SymbolicTeam(self.team, self.predictor), PopulationHuman(self.team, 0))
+            self._alone_team = (SymbolicTeam(self.team, self.predictor, suggestions=False),
+                                PopulationHuman(self.team, 0))
         team, human = self._alone_team
         durations, imperfections = self.episode_draws(seed)
         team.reset(seed, durations)

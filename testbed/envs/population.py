@@ -45,7 +45,7 @@ class PopulationHuman:
         self.arrived: set[int] = set()
         self.detour: deque[int] = deque()
         n = self.team.symbolic.n_states
-        self._draws = draws if draws is not None else np.random.default_rng([seed, 2]).random(n)
+        self._draws = draws if draws is not None else np.random.default_rng([seed, 2]).random(n)  # standalone use
 
     def _arrive(self, state: int) -> None:
         if state in self.arrived:

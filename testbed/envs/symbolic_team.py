@@ -34,6 +34,23 @@ DRAWS = 32
 """Duration draws kept per action and episode (the k-th occurrence takes the k-th, cyclically)."""
 
 
+_GOLDEN, _M1, _M2 = np.uint64(0x9E3779B97F4A7C15), np.uint64(0xBF58476D1CE4E5B9), np.uint64(0x94D049BB133111EB)
+_S30, _S27, _S31 = np.uint64(30), np.uint64(27), np.uint64(31)
+
+
+def uniform_draws(seed: int, n: int) -> np.ndarray:
+    """`n` uniform draws in [0, 1) from `seed`: SplitMix64 over the counter (Steele, Lea and
+    Flood 2014), vectorised; as good as a generator for drawing durations, and a few
+    microseconds where a seeded numpy generator costs tens (one per episode counts, at
+    20,000 steps a second)."""
+    z = _GOLDEN * np.arange(1, n + 1, dtype=np.uint64)  # arrays wrap around silently, as SplitMix64 wants
+    z += np.uint64(seed & 0xFFFFFFFFFFFFFFFF)
+    z = (z ^ (z >> _S30)) * _M1
+    z = (z ^ (z >> _S27)) * _M2
+    z ^= z >> _S31
+    return (z >> np.uint64(11)).astype(np.float64) * (1.0 / (1 << 53))
+
+
 @dataclass
 class Activity:
     """An action under way: who does it, when it started, when its effect lands and when it ends."""
@@ -51,8 +68,11 @@ class Activity:
 class SymbolicTeam:
     mode = "symbolic"
 
-    def __init__(self, team: TeamTask, predictor: str = "irl"):
+    def __init__(self, team: TeamTask, predictor: str = "irl", suggestions: bool = True):
+        """`suggestions`: follow the steps with the predictor (the corrections shown are counted);
+        off, for the human-alone runs that only time the task."""
         self.team = team
+        self.suggestions = suggestions
         task = team.symbolic
         self.successor = task.successor
         self.stop = task.stop
@@ -70,7 +90,7 @@ class SymbolicTeam:
         (n_actions x DRAWS; drawn from `seed` where not given)."""
         self.seed = seed
         n = self.team.symbolic.n_actions
-        self._draws = draws.reshape(n, DRAWS) if draws is not None else np.random.default_rng(seed).random((n, DRAWS))
+        self._draws = (draws if draws is not None else uniform_draws(seed, n * DRAWS)).reshape(n, DRAWS)
         self._occurrences = [0] * n
         self.time = 0.0
         self.state = self.true_state = int(self.team.symbolic.start)
@@ -181,9 +201,12 @@ class SymbolicTeam:
         return True
 
     def next_event(self) -> float:
-        times = [t for act in self.doing.values() if act is not None
-                 for t in ((act.ends,) if act.landed else (act.effect_at, act.ends))]
-        return min(times) if times else np.inf
+        """When the next effect lands or the next actor is free (inf: nothing under way)."""
+        t = np.inf
+        for act in self.doing.values():
+            if act is not None:
+                t = min(t, act.ends if act.landed else act.effect_at)
+        return t
 
     def advance(self, seconds: float) -> bool:
         """Run until an effect lands or an actor is free, at most `seconds`; True if one did."""
@@ -218,7 +241,7 @@ class SymbolicTeam:
             self.session.observe(nxt, act.action, self.time, act.by)
         self.state = self.true_state = nxt
         self._suggestion = None
-        if act.by == HUMAN and act.action != self.stop and self.suggestion()[1]:
+        if self.suggestions and act.by == HUMAN and act.action != self.stop and self.suggestion()[1]:
             self.corrections += 1
         if act.action == self.stop:
             self.ended = True
