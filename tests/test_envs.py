@@ -255,3 +255,30 @@ def test_maskable_ppo_takes_the_env_and_respects_its_mask():
         obs, _, term, trunc, info = env.step(int(action))
         if term or trunc:
             obs, info = env.reset()
+
+
+def test_the_arm_never_takes_a_cube_out_of_the_humans_hand():
+    """The arm sets off for the cube the human is reaching for; the hand gets there first: the
+    Panda finds it in the hand and goes home empty, as in the symbolic model (sooner than a full
+    move), and the human's step is done."""
+    from testbed.app.headless import Headless
+    from testbed.sim.robot import ABORTED_TOTAL, MOVE_TOTAL
+    from testbed.sim.world import HumanCommand, RobotAssist
+
+    task = load_task("cube_sorting")
+    with Headless(task, 1, []) as run:
+        world = run.world
+        world.submit(HumanCommand("sort red"))
+        run.advance(0.3)  # the hand is on its way, the cube not yet in it
+        assert world.task_state().areas["cube_red"] != "held"
+        world.submit(RobotAssist.for_action(task, "sort red"))
+        started = world.time
+        run.step()
+        while world.robot.busy:
+            run.step()
+        took = world.time - started
+        while not world.idle:
+            run.step()
+        assert world.robot.held is None and abs(took - ABORTED_TOTAL) < 0.2 < MOVE_TOTAL - took
+        red = world.task_state().areas["cube_red"]
+    assert red == "inside"  # the human's cube, on its spot

@@ -12,7 +12,8 @@ which watches the hand, can first see that the prop is taken.
 
 The arm's: its pick-and-place is the same sequence of timed phases wherever it goes
 (`sim.robot.MOVE_SECONDS`): its fingers close on the prop after ARM_GRASP_SECONDS, let it go
-after RELEASED_AFTER and the arm is home after MOVE_TOTAL.
+after RELEASED_AFTER and the arm is home after MOVE_TOTAL; a move that finds the prop in the
+human's hand goes home empty, after ABORTED_TOTAL.
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ from testbed.errors import BadInput
 from testbed.intent.compiled import checked_trials
 from testbed.intent.recorded import track
 from testbed.intent.task_model import TaskModel
-from testbed.sim.robot import MOVE_PHASES, MOVE_SECONDS, MOVE_TOTAL, RELEASED_AFTER
+from testbed.sim.robot import ABORTED_TOTAL, MOVE_PHASES, MOVE_SECONDS, MOVE_TOTAL, RELEASED_AFTER
 
 UNRECORDED_SECONDS = 5.0
 """A human action's duration where the task has no recorded demonstrations (about a place's)."""
@@ -49,6 +50,7 @@ class ActionDurations:
     arm_grasp: float = ARM_GRASP_SECONDS
     arm_effect: float = ARM_EFFECT_SECONDS
     arm_total: float = ARM_SECONDS
+    arm_aborted: float = ABORTED_TOTAL  # a move that finds the prop in the human's hand goes home empty
 
     def median(self, action: int) -> float:
         return float(np.median(self.human[action]))

@@ -9,7 +9,8 @@ counted as a conflict. Once an actor has a prop in hand (the human after the rec
 `grasp_fraction`; the arm when its fingers close) the other cannot start an action on it
 (`blocked`); the human sees where the arm is going from the start of its move and leaves
 that prop alone. An arm that goes for the prop the human is reaching for races it: the first
-to close its hand has it, and the other's action carries nothing (its effect is lost).
+to close its hand has it, and the other's action carries nothing (its effect is lost): an arm
+that finds the prop in the hand goes home empty, as the Panda does in the scene.
 
 It is one of the environments' two backends (the other is `physical_team.PhysicalTeam`, the
 PyBullet scene); both answer the same calls, and `assist_env` / `team_parallel` drive either.
@@ -193,7 +194,11 @@ class SymbolicTeam:
             act = Activity(by, action, t, t + d.arm_effect, t + d.arm_total, t + d.arm_grasp)
             human = self.doing[HUMAN]
             if human is not None and not human.landed and self.team.props[human.action] == self.team.props[action]:
-                (act if human.grasp_at <= act.grasp_at else human).failed = True  # a race for the prop
+                if human.grasp_at <= act.grasp_at:  # the hand has it first: the arm goes home empty
+                    act.failed, act.effect_at = True, t + d.arm_aborted
+                    act.ends = act.effect_at
+                else:
+                    human.failed = True  # the arm has it first: the hand closes on nothing
         else:
             seconds = self.duration(action)
             act = Activity(by, action, t, t + seconds, t + seconds, t + d.grasp_fraction[action] * seconds)

@@ -1,6 +1,7 @@
 """The robot arm (Franka Panda from pybullet_data): picks a named prop and puts it at a place.
 
-Cartesian minimum-jerk paths of the gripper, solved to joint targets by PyBullet's damped
+A prop that a human hand holds when the gripper gets to it is not taken: the arm goes back
+home empty (it never pulls a prop out of a person's hand). Cartesian minimum-jerk paths of the gripper, solved to joint targets by PyBullet's damped
 least-squares IK every step (null space pulled to a home posture), tracked by the joint PD
 motors. The gripper holds by friction: its fingers close on the prop with a set force, no
 constraint. Travel happens at TRAVEL_HEIGHT above the table, so nothing on it is knocked.
@@ -39,6 +40,9 @@ MOVE_SECONDS = (0.3, 1.6, 1.0, 0.6, 1.0, 1.6, 1.0, 0.2, 0.4, 0.8, 1.5)
 #: From the start of a move until the prop is let go at its goal, and until the arm is home.
 RELEASED_AFTER = sum(MOVE_SECONDS[:MOVE_PHASES.index("release") + 1])
 MOVE_TOTAL = sum(MOVE_SECONDS)
+#: A move that finds its prop in a human hand: down to it, then up and home, empty.
+ABORTED_TOTAL = sum(MOVE_SECONDS[:MOVE_PHASES.index("down to it") + 1]) + sum(
+    MOVE_SECONDS[MOVE_PHASES.index("up"):])
 
 
 @dataclass
@@ -162,6 +166,11 @@ class RobotArm:
         yield self._fingers(MAX_OPENING, t["open"])
         yield CartesianMove(self, np.array([pos[0], pos[1], travel]), yaw, t["over the prop"], phase)
         yield CartesianMove(self, np.array([pos[0], pos[1], pos[2] + 0.004]), yaw, t["down to it"], phase)
+        if prop.name in set(self.stage.hands_holding().values()):  # a person has it: never take it from a hand
+            yield CartesianMove(self, np.array([pos[0], pos[1], travel]), yaw, t["up"], phase)
+            yield JointMove(self.targets, ARM, np.array(HOME), t["home"], phase)
+            yield Do(lambda: setattr(self, "gripper_target", np.array(self.body.link_pose(GRIPPER_LINK).position)))
+            return
         yield self._fingers(0.0, t["close"])
         yield Do(lambda: setattr(self, "held", prop.name))
         yield CartesianMove(self, np.array([pos[0], pos[1], travel]), yaw, t["lift"], phase)
