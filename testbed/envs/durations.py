@@ -52,9 +52,6 @@ class ActionDurations:
     arm_total: float = ARM_SECONDS
     arm_aborted: float = ABORTED_TOTAL  # a move that finds the prop in the human's hand goes home empty
 
-    def median(self, action: int) -> float:
-        return float(np.median(self.human[action]))
-
 
 _CACHE: dict[tuple, ActionDurations] = {}
 
