@@ -25,13 +25,7 @@ import numpy as np
 
 from testbed.envs.observations import ObservationLayout
 from testbed.envs.population import PopulationHuman
-from testbed.envs.rewards import (
-    CONFLICT_COST,
-    GOAL_REWARD,
-    REFUSED_COST,
-    TIME_COST,
-    Scores,
-)
+from testbed.envs.rewards import Scores, step_reward
 from testbed.envs.rules_digest import ENV_VERSION
 from testbed.envs.symbolic_team import DRAWS, HUMAN, ROBOT, SymbolicTeam, uniform_draws
 from testbed.envs.team_task import TeamTask, load_team_task
@@ -231,6 +225,13 @@ class TeamLoop:
             self._alone_env.close()
             self._alone_env = None
 
+    def outcome(self, before: tuple[float, int, int]) -> tuple[float, bool, bool]:
+        """After a decision point's run: its reward, and whether the episode ended or was cut."""
+        b = self.backend
+        terminated = bool(b.ended)
+        truncated = bool(not terminated and b.time >= self.max_seconds)
+        return step_reward(before, self.scores, terminated), terminated, truncated
+
     def info(self, mask: np.ndarray, final: bool) -> dict:
         if final and self.scores.time_alone_s is None:
             self.scores.time_alone_s = self.time_alone(self.seed)
@@ -284,15 +285,11 @@ class AssistEnv(gym.Env):
 
     def step(self, action):
         loop = self.loop
-        before = (loop.scores.time_s, loop.scores.conflicts, loop.scores.refused)
+        before = loop.scores.counts()
         loop.robot_acts(int(action))
         loop.run(self._human_acts, (ROBOT,))
-        b, s = loop.backend, loop.scores
-        terminated = bool(b.ended)
-        truncated = bool(not terminated and b.time >= loop.max_seconds)
-        reward = (-TIME_COST * (s.time_s - before[0]) - CONFLICT_COST * (s.conflicts - before[1])
-                  - REFUSED_COST * (s.refused - before[2]) + (GOAL_REWARD if terminated and s.success else 0.0))
-        return self._observe(), float(reward), terminated, truncated, self._info(terminated or truncated)
+        reward, terminated, truncated = loop.outcome(before)
+        return self._observe(), reward, terminated, truncated, self._info(terminated or truncated)
 
     def action_masks(self) -> np.ndarray:
         """The actions possible now (sb3-contrib's MaskablePPO reads this)."""

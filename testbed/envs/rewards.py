@@ -53,8 +53,19 @@ class Scores:
             return None
         return self.time_alone_s / self.time_s if self.success else 0.0
 
+    def counts(self) -> tuple[float, int, int]:
+        """What the reward charges for, so far: time, conflicts, refused actions."""
+        return self.time_s, self.conflicts, self.refused
+
     def to_dict(self) -> dict:
         return {"success": self.success, "time_s": self.time_s, "human_steps": self.human_steps,
                 "arm_steps": self.arm_steps, "conflicts": self.conflicts, "refused": self.refused,
                 "corrections": self.corrections, "time_alone_s": self.time_alone_s,
                 "arm_share": self.arm_share, "relative_efficiency": self.relative_efficiency}
+
+
+def step_reward(before: tuple[float, int, int], after: Scores, terminated: bool) -> float:
+    """The reward between two decision points (`before`: `Scores.counts()` at the first)."""
+    time_s, conflicts, refused = before
+    return float(-TIME_COST * (after.time_s - time_s) - CONFLICT_COST * (after.conflicts - conflicts)
+                 - REFUSED_COST * (after.refused - refused) + (GOAL_REWARD if terminated and after.success else 0.0))

@@ -20,7 +20,6 @@ from pettingzoo import ParallelEnv
 
 from testbed.envs.assist_env import MAX_SECONDS, MODES, TeamLoop
 from testbed.envs.observations import ObservationLayout
-from testbed.envs.rewards import CONFLICT_COST, GOAL_REWARD, REFUSED_COST, TIME_COST
 from testbed.envs.symbolic_team import HUMAN, ROBOT
 from testbed.envs.team_task import TeamTask, load_team_task
 from testbed.errors import BadInput, Problem
@@ -73,7 +72,7 @@ class TeamParallelEnv(ParallelEnv):
     def step(self, actions: dict):
         loop = self.loop
         s = loop.scores
-        before = (s.time_s, s.conflicts, s.refused)
+        before = s.counts()
         loop.robot_acts(int(actions.get(ROBOT, loop.n_robot - 1)))
         choice = int(actions.get(HUMAN, loop.n_human - 1))
         if not (0 <= choice < loop.n_human) or not self.human_mask[choice]:
@@ -82,11 +81,7 @@ class TeamParallelEnv(ParallelEnv):
             loop.human_starts(choice)
         loop.run(lambda: None, AGENTS)
         self._masks()
-        b = loop.backend
-        terminated = bool(b.ended)
-        truncated = bool(not terminated and b.time >= loop.max_seconds)
-        reward = (-TIME_COST * (s.time_s - before[0]) - CONFLICT_COST * (s.conflicts - before[1])
-                  - REFUSED_COST * (s.refused - before[2]) + (GOAL_REWARD if terminated and s.success else 0.0))
+        reward, terminated, truncated = loop.outcome(before)
         obs, infos = self._observe(), self._infos(terminated or truncated)
         rewards = {a: float(reward) for a in self.agents}
         terms = {a: terminated for a in self.agents}
