@@ -23,6 +23,7 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 
+from testbed.envs.baselines import NoHelp, episode
 from testbed.envs.observations import ObservationLayout
 from testbed.envs.population import PopulationHuman
 from testbed.envs.rewards import Scores, step_reward
@@ -191,13 +192,7 @@ class TeamLoop:
                     self._alone_env = AssistEnv(self.team, mode=self.mode, predictor=self.predictor,
                                                 max_seconds=self.max_seconds, observations=("action_mask",),
                                                 _alone=True)
-                alone = self._alone_env
-                alone.reset(seed=seed)
-                done = False
-                while not done:
-                    _, _, term, trunc, info = alone.step(alone.wait_action)
-                    done = term or trunc
-                self._alone[seed] = info["scores"]["time_s"]
+                self._alone[seed] = episode(self._alone_env, NoHelp(), seed)["time_s"]
             if len(self._alone) > ALONE_CACHE:
                 self._alone.pop(next(iter(self._alone)))
         return self._alone[seed]

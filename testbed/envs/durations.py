@@ -26,7 +26,13 @@ from testbed.errors import BadInput
 from testbed.intent.compiled import checked_trials
 from testbed.intent.recorded import track
 from testbed.intent.task_model import TaskModel
-from testbed.sim.robot import ABORTED_TOTAL, MOVE_PHASES, MOVE_SECONDS, MOVE_TOTAL, RELEASED_AFTER
+from testbed.sim.robot import (
+    ABORTED_TOTAL,
+    MOVE_PHASES,
+    MOVE_SECONDS,
+    MOVE_TOTAL,
+    RELEASED_AFTER,
+)
 
 UNRECORDED_SECONDS = 5.0
 """A human action's duration where the task has no recorded demonstrations (about a place's)."""
