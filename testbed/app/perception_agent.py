@@ -8,10 +8,12 @@ props look like from one labelled frame (set-up, like showing the camera the obj
 
 from __future__ import annotations
 
+import dataclasses
 from collections import deque
 
 from testbed.app.appearance import appearance_for, scene_geometry
 from testbed.app.loop import Agent
+from testbed.perception.faults import ImageFaults
 from testbed.perception.objects import ObjectLayer
 from testbed.perception.observation import Observation, Perception
 from testbed.perception.pipeline import GestureReader
@@ -37,8 +39,10 @@ def grasp_hints(task: Task) -> dict[str, tuple[str, ...]]:
 class PerceptionAgent(Agent):
     name = "perception"
 
-    def __init__(self, reader: GestureReader | None = None, history: int = 600):
+    def __init__(self, reader: GestureReader | None = None, history: int = 600,
+                 faults: ImageFaults | None = None):
         self.reader = reader or GestureReader.from_weights()
+        self.faults = faults  # what the camera does wrong (perception/faults.py), if anything
         self.latest: Observation | None = None
         self.history: deque[Observation] = deque(maxlen=history)
         self.world: World | None = None
@@ -52,11 +56,17 @@ class PerceptionAgent(Agent):
         self.history.clear()
 
     def on_frame(self, frame) -> None:
+        if self.faults is not None:
+            frame = self.faults.overview(frame)
+            if frame is None:
+                return  # dropped: perception keeps its last observation
         location = self.perception.locate(frame)
         close_up = None
         if location is not None:
             sensor = (self.reader.sensor, self.reader.sensor)
             close_up = self.world.camera.render_window(frame.time, location.window_centre, location.window_size, sensor)
+            if self.faults is not None:
+                close_up = dataclasses.replace(close_up, rgb=self.faults.close_up(close_up.rgb, self.reader.window_mpp))
         self.latest = self.perception.observe(frame, location, close_up)
         self.history.append(self.latest)
 

@@ -13,7 +13,7 @@ the suggestion lagged the scene (`suggestion_log.py`).
 from __future__ import annotations
 
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from xml.etree import ElementTree as ET
 
 from testbed.app.headless import SETTLE_SECONDS, Headless
@@ -24,6 +24,7 @@ from testbed.app.suggestion_log import SuggestionLog
 from testbed.errors import BadInput
 from testbed.intent.reading_noise import ReadingNoise
 from testbed.intent.scenario_steps import check_scenario
+from testbed.perception.faults import ImageFaults, fault_label
 from testbed.sim.world import RobotAssist
 from testbed.tasks.scenario import Scenario
 
@@ -59,6 +60,8 @@ class ScenarioResult:
     frames: int = 0  # camera frames the intention model read
     corrupted: int = 0  # of which perception noise replaced this many readings
     simulated_s: float = 0.0  # the scene's clock at the end (for real-time factors; not in to_dict)
+    faults: str = ""  # the image faults, `light=0.5+sensor=0.2` ('' for none)
+    frame_faults: dict[str, int] = field(default_factory=dict)  # frames dropped and late, where faulty
 
     @property
     def passed(self) -> bool:
@@ -66,7 +69,7 @@ class ScenarioResult:
 
     def to_dict(self) -> dict:
         return {"scenario": self.name, "file": self.path, "task": self.task, "seed": self.seed,
-                "method": self.method, "noise": self.noise, "passed": self.passed,
+                "method": self.method, "noise": self.noise, "faults": self.faults, "passed": self.passed,
                 "seconds": round(self.seconds, 2), "frames": self.frames, "corrupted": self.corrupted,
                 "steps": [asdict(s) for s in self.steps]}
 
@@ -95,12 +98,15 @@ def _states(intent: IntentAgent, world) -> tuple[str | None, str | None]:
 
 
 def run_scenario(scenario: Scenario, predictor: str = "irl", noise: float = 0.0, noise_seed: int = 0,
-                 perception: PerceptionAgent | None = None, on_step=None) -> ScenarioResult:
+                 perception: PerceptionAgent | None = None, on_step=None,
+                 faults: dict[str, float] | None = None) -> ScenarioResult:
     """Run the scenario with `predictor` suggesting (testbed.predict.loading: a name, module:Class
-    or file.py:Class); BadInput before anything runs if a model forbids one of its steps."""
+    or file.py:Class); BadInput before anything runs if a model forbids one of its steps.
+    `faults`: image faults at their levels (`perception/faults.py`, seeded by `noise_seed`)."""
     check_scenario(scenario)
     started = time.perf_counter()
     perception = perception or PerceptionAgent()
+    perception.faults = ImageFaults(faults, noise_seed) if faults else None
     intent = IntentAgent(perception, predictor, ReadingNoise(noise, noise_seed) if noise > 0 else None)
     log = SuggestionLog(intent)
     results = []
@@ -139,4 +145,9 @@ def run_scenario(scenario: Scenario, predictor: str = "irl", noise: float = 0.0,
         simulated = run.world.time
     return ScenarioResult(scenario.name, scenario.path, scenario.task.name, scenario.seed, predictor, noise,
                           tuple(results), time.perf_counter() - started, len(log.entries),
-                          intent.noise.corrupted if intent.noise is not None else 0, simulated)
+                          intent.noise.corrupted if intent.noise is not None else 0, simulated,
+                          fault_label(faults or {}), _fault_counts(perception.faults))
+
+
+def _fault_counts(faults: ImageFaults | None) -> dict[str, int]:
+    return {} if faults is None or "frames" not in faults.levels else {"dropped": faults.dropped, "late": faults.late}

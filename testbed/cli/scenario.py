@@ -29,6 +29,9 @@ def register(subparsers) -> None:
                         "package.module:Class or path/to/file.py:Class")
     p.add_argument("--perception-noise", type=float, default=0.0, metavar="RATE",
                    help="replace each frame's reading by a wrong one at this rate (seeded by the scenario)")
+    p.add_argument("--fault", action="append", default=None, metavar="NAME=LEVEL",
+                   help="an image fault at a level from 0 to 1, like light=0.5 (repeat for several: light, "
+                        "camera, sensor, occlusion, frames; seeded by the scenario's seed)")
     p.add_argument("--junit", default=None, metavar="FILE.xml", help="also write a JUnit XML report")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=run)
@@ -41,6 +44,9 @@ def run(args: argparse.Namespace) -> int:
 
     if not 0.0 <= args.perception_noise <= 1.0:
         raise BadInput("--perception-noise", Problem("", "a rate in [0, 1]", str(args.perception_noise)))
+    from testbed.perception.faults import parse_faults
+
+    faults = parse_faults(args.fault)
     junit = output_file(args.junit, "--junit") if args.junit else None
     loaded = []
     for path in args.files:  # validate every file before running any
@@ -57,7 +63,7 @@ def run(args: argparse.Namespace) -> int:
             perception = perception or PerceptionAgent()
             verbose = not args.json
             result = run_scenario(scenario, args.predictor, args.perception_noise, scenario.seed, perception,
-                                  on_step=_printer(scenario) if verbose else None)
+                                  on_step=_printer(scenario) if verbose else None, faults=faults)
             doc, suite = result.to_dict(), result.junit()
             text = [f"{'PASS' if result.passed else 'FAIL'} {scenario.path} ({result.seconds:.0f} s)"]
         documents.append(doc)

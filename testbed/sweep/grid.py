@@ -1,8 +1,11 @@
-"""The jobs of a sweep: every (scenario file, seed, noise level) once, as plain data.
+"""The jobs of a sweep: every (scenario file, seed, noise level, image fault) once, as plain data.
 
-`--seeds 0-99` (ranges and single seeds, comma separated: `0-4,10,20-22`) and
-`--perception-noise 0,0.05,0.1,0.2` (rates in [0, 1]) are parsed here; a bad one is a
-`BadInput` naming the argument. A job's seed seeds both the world (the human's speed, aim and
+`--seeds 0-99` (ranges and single seeds, comma separated: `0-4,10,20-22`),
+`--perception-noise 0,0.05,0.1,0.2` (rates in [0, 1]) and `--fault light=0,0.25,0.5` (a fault
+of `perception/faults.py` and its levels; one `--fault` per fault) are parsed here; a bad one
+is a `BadInput` naming the argument. Faults are axes of their own, one at a time: each level of
+each fault is a condition, beside the one without faults (a level of 0), and each condition
+runs at every noise rate. A job's seed seeds both the world (the human's speed, aim and
 timing vary with it) and the perception noise, in place of the scenario file's own `seed`;
 without `--seeds` a scenario runs at its file's seed, as `testbed scenario run` does. A job
 names its file relative to the project (as every machine of a cluster has it) and carries a
@@ -26,18 +29,19 @@ MAX_SEEDS = 100_000
 
 @dataclass(frozen=True, order=True)
 class SweepJob:
-    """One run of one scenario: what a worker needs, as plain data. Jobs sort by
-    (file, method, noise, seed): the order of the results file."""
+    """One run of one scenario: what a worker needs, as plain data. Jobs sort by their key
+    (file, method, noise, fault, seed): the order of the results file."""
 
     file: str  # relative to the project root where it lies inside it, else absolute
     method: str
     noise: float
     seed: int
     digest: str  # of the scenario file and its task file, as the sweep read them
+    fault: str = ""  # image faults, `light=0.5` ('' for none: perception/faults.fault_label)
 
     @property
-    def key(self) -> tuple[str, str, float, int]:
-        return (self.file, self.method, self.noise, self.seed)
+    def key(self) -> tuple[str, str, float, str, int]:
+        return (self.file, self.method, self.noise, self.fault, self.seed)
 
     def path(self) -> Path:
         """The file on this machine (a relative name is the project's own)."""
@@ -45,8 +49,8 @@ class SweepJob:
         return path if path.is_absolute() else PROJECT_ROOT / path
 
 
-def key_of(row: dict) -> tuple[str, str, float, int]:
-    return (row["file"], row["method"], float(row["noise"]), int(row["seed"]))
+def key_of(row: dict) -> tuple[str, str, float, str, int]:
+    return (row["file"], row["method"], float(row["noise"]), row.get("fault") or "", int(row["seed"]))
 
 
 def parse_seeds(seeds: str) -> tuple[int, ...]:
@@ -81,6 +85,21 @@ def parse_noise(perception_noise: str) -> tuple[float, ...]:
     return tuple(dict.fromkeys(rates))
 
 
+def parse_fault_axes(specs: list[str] | None) -> tuple[str, ...]:
+    """`["light=0,0.25,0.5", "sensor=0.5"]`: the conditions, each a fault label ('' for none,
+    the level 0 of any fault), in the order given, each once."""
+    from testbed.perception.faults import fault_label, parse_faults
+
+    conditions: list[str] = []
+    for spec in specs or ():
+        name, eq, levels = spec.partition("=")
+        if not eq or not levels.strip():
+            raise BadInput("--fault", Problem("", "a fault and its levels, like light=0,0.25,0.5", repr(spec)))
+        for level in levels.split(","):
+            conditions.append(fault_label(parse_faults(f"{name.strip()}={level.strip()}")))
+    return tuple(dict.fromkeys(conditions)) or ("",)
+
+
 def name_of(path: Path) -> str:
     """How a job names its file: relative to the project root where it lies inside it."""
     resolved = path.resolve()
@@ -103,7 +122,7 @@ def digest(scenario_file: Path, task_file: Path, method: str) -> str:
 
 
 def plan(files: list[Path], seeds: tuple[int, ...] | None, noises: tuple[float, ...],
-         method: str = "irl") -> list[SweepJob]:
+         method: str = "irl", faults: tuple[str, ...] = ("",)) -> list[SweepJob]:
     """Every job of the sweep, sorted. Each file is loaded and checked first (BadInput for a
     bad one: nothing has run yet)."""
     from testbed.tasks.scenario import load_scenario
@@ -120,6 +139,7 @@ def plan(files: list[Path], seeds: tuple[int, ...] | None, noises: tuple[float, 
             raise BadInput(path, Problem("steps", "a scenario with steps (an intention scenario)", "none"))
         name, sig = name_of(path), digest(path, Path(scenario.task.path), method)
         for noise in noises:
-            for seed in seeds if seeds is not None else (scenario.seed,):
-                jobs.append(SweepJob(name, method, noise, seed, sig))
-    return sorted(set(jobs))
+            for fault in faults:
+                for seed in seeds if seeds is not None else (scenario.seed,):
+                    jobs.append(SweepJob(name, method, noise, seed, sig, fault))
+    return sorted(set(jobs), key=lambda j: j.key)

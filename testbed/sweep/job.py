@@ -3,7 +3,8 @@
 The row (one JSON object) holds what the job was, what came of it and, under `run`, what was
 measured on the machine that ran it:
 
-    file, scenario, task, method, seed, noise, digest      the job
+    file, scenario, task, method, seed, noise, fault,
+    digest                 the job (fault: the image faults, `light=0.5`, '' for none)
     passed                 true / false; null when the job could not finish (see error)
     steps, steps_passed    how many steps were checked, how many passed
     first_failure          the first step that failed: its index, the action, what was expected
@@ -13,6 +14,7 @@ measured on the machine that ran it:
     lag_s                  per step: simulated seconds from the scene's change to the
                            suggestion settling (`app/suggestion_log.py`)
     frames, corrupted      camera frames read, and how many of their readings noise replaced
+    frame_faults           frames the `frames` fault dropped and delivered late ({} without it)
     error                  why the job did not finish (it raised, timed out, its worker died)
     run                    wall_s (the job's wall time), latency_ms (per step, the median wall
                            milliseconds from a frame to its suggestion), worker, attempts
@@ -47,6 +49,7 @@ def run_job(job: SweepJob) -> dict:
 
 def _run(job: SweepJob):
     from testbed.app.scenario_runner import run_scenario
+    from testbed.perception.faults import parse_label
     from testbed.sweep.grid import digest
     from testbed.tasks.scenario import load_scenario
 
@@ -57,7 +60,7 @@ def _run(job: SweepJob):
         raise RuntimeError(f"this worker's copy of {job.file} or its task file differs from the one the "
                            f"sweep read (digest {here}, not {job.digest}): run every machine from the same commit")
     scenario = dataclasses.replace(scenario, seed=job.seed)
-    return run_scenario(scenario, job.method, job.noise, job.seed, _perception())
+    return run_scenario(scenario, job.method, job.noise, job.seed, _perception(), faults=parse_label(job.fault))
 
 
 @functools.cache
@@ -73,7 +76,8 @@ def _perception():
 
 
 def _head(job: SweepJob) -> dict:
-    return {"file": job.file, "method": job.method, "noise": job.noise, "seed": job.seed, "digest": job.digest}
+    return {"file": job.file, "method": job.method, "noise": job.noise, "fault": job.fault, "seed": job.seed,
+            "digest": job.digest}
 
 
 def result_row(job: SweepJob, result, wall_s: float) -> dict:
@@ -86,7 +90,8 @@ def result_row(job: SweepJob, result, wall_s: float) -> dict:
     return {**_head(job), "scenario": result.name, "task": result.task, "passed": result.passed,
             "steps": len(result.steps), "steps_passed": sum(s.ok for s in result.steps), "first_failure": first,
             "suggested": [s.suggested for s in result.steps], "lag_s": [s.lag_s for s in result.steps],
-            "frames": result.frames, "corrupted": result.corrupted, "error": None,
+            "frames": result.frames, "corrupted": result.corrupted, "frame_faults": result.frame_faults,
+            "error": None,
             MEASURED: {"wall_s": round(wall_s, 3), "latency_ms": [s.latency_ms for s in result.steps]}}
 
 
@@ -94,6 +99,7 @@ def error_row(job: SweepJob, error: str, wall_s: float) -> dict:
     scenario = job.file.rsplit("/", 1)[-1].removesuffix(".yaml")
     return {**_head(job), "scenario": scenario, "task": None, "passed": None, "steps": None, "steps_passed": None,
             "first_failure": None, "suggested": None, "lag_s": None, "frames": None, "corrupted": None,
+            "frame_faults": None,
             "error": error, MEASURED: {"wall_s": round(wall_s, 3), "latency_ms": None}}
 
 
