@@ -10,6 +10,10 @@ the bookkeeping is the scheduler's, the same for every backend. `testbed sweep`,
 `testbed task record` and `testbed task validate --physical` run on it. Only the function's
 name and the job travel to a worker, never live objects: each worker builds its own scene.
 
+What a batch run's folder keeps honest lives here too: `code_digest` (the digest of the code
+that made a row, which every row of a sweep, an evaluation and a recording carries) and
+`folder_lock` (one process writes a results folder at a time).
+
 Infrastructure under sweep and authoring: it imports nothing of the project but its errors,
 and names its own parameters in them (`workers`, `backend`, `address`), never a flag.
 """
