@@ -19,6 +19,13 @@ seed, camera rate and actions; only the others are recorded. The trials run on a
 `testbed.batch` (this process, worker processes or Ray), as a sweep's jobs do: only task files
 and seeds travel to the workers (each builds its own scene), never live objects, and a trial
 that fails (raises, or its worker dies twice) is reported, not fatal.
+
+Each trial's line names the code that recorded it (`code`, `testbed.batch.code_digest`;
+readers of a recording take the fields they know and ignore it): a trial that would be kept
+but was recorded by other code (or names none) is refused, saying how many, unless `force`
+records every trial again. One recording at a time writes a demonstration: `record` holds
+`<name>.partial.jsonl.lock` beside the partial file (`testbed.batch.folder_lock`) from before
+it reads what is on file to the end; a second one is refused, naming the process holding it.
 """
 
 from __future__ import annotations
@@ -33,6 +40,8 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from testbed.batch import folder_lock
+from testbed.batch.code_digest import code_digest, made_by
 from testbed.batch.local import SerialPool
 from testbed.batch.pool import Pool
 from testbed.batch.scheduler import run_jobs
@@ -105,6 +114,12 @@ def partial_path(final: Path) -> Path:
     return final.with_name(final.name.removesuffix(".jsonl.gz") + ".partial.jsonl")
 
 
+def lock_path(final: Path) -> Path:
+    """The lock a recording of `final` holds: beside its partial file."""
+    partial = partial_path(final)
+    return partial.with_name(partial.name + ".lock")
+
+
 def read_lines(path: Path) -> list[dict]:
     """The trials in a recording (final or partial); a damaged last line (an interrupt) is dropped."""
     if not path.exists():
@@ -138,12 +153,20 @@ def record(jobs: list[TrialJob], final: Path, pool: Callable[[], Pool] = SerialP
     `pool()` makes the pool the trials run on (`testbed.batch.backends.make_pool`; default this
     process), only when there is something to record; `progress(done, failed, total)` is
     called as trials finish. A recording with trials the jobs do not have (more of them) is
-    kept unless `force`: nothing recorded is lost silently.
+    kept unless `force`: nothing recorded is lost silently; so is one whose trials were recorded
+    by other code. Holds the recording's lock (`lock_path`) throughout.
     """
+    with folder_lock.hold(lock_path(final)):
+        return _record(jobs, final, pool, force, progress)
+
+
+def _record(jobs: list[TrialJob], final: Path, pool: Callable[[], Pool], force: bool,
+            progress: Callable[[int, int, int], None] | None) -> RecordResult:
     started = time.perf_counter()
     name = jobs[0].demonstration if jobs else final.name
     result = RecordResult(name, final, len(jobs))
     partial = partial_path(final)
+    code = code_digest()
     existing = {d["trial"]: d for d in read_lines(final)} | {d["trial"]: d for d in read_lines(partial)}
     planned = {j.trial for j in jobs}
     extra = sorted(t for t in existing if t not in planned)
@@ -154,6 +177,12 @@ def record(jobs: list[TrialJob], final: Path, pool: Callable[[], Pool] = SerialP
     done = {j.trial: existing[j.trial] for j in jobs if j.trial in existing and j.matches(existing[j.trial])}
     if force:
         done = {}
+    other = [line.get("code") for line in done.values() if line.get("code") != code]
+    if other:
+        raise BadInput(final, Problem("", f"trials recorded by this code ({code}) to keep: the recording would have "
+                                          f"kept {len(other)} trial(s) recorded by other code (pass `force` to record "
+                                          "every trial again, or another `final` to record elsewhere)",
+                                      f"{len(other)} trial(s) with {made_by(other)}"))
     result.kept = len(done)
     todo = [j for j in jobs if j.trial not in done]
     if not todo and final.exists() and not extra and len(read_lines(final)) == len(jobs):
@@ -171,6 +200,7 @@ def record(jobs: list[TrialJob], final: Path, pool: Callable[[], Pool] = SerialP
                 result.failed.append((job.trial, outcome.error))
             else:
                 line, sim_s = outcome.value
+                line = {**line, "code": code}
                 out.write(json.dumps(line, separators=(",", ":")) + "\n")
                 out.flush()
                 done[job.trial] = line

@@ -5,13 +5,20 @@ Files in the output folder:
 - `rows.jsonl`: one line per finished job (the job, and its per-episode or per-case rows),
   appended as jobs finish: an interrupted evaluation resumes from it, running only the jobs
   without a line (a job is keyed by everything it was made from, the predictor's source
-  digest included: an edited predictor file is evaluated again);
+  digest included: an edited predictor file is evaluated again). Each line carries the digest
+  of the code that made it (`code`, `testbed.batch.code_digest`): lines another version of
+  the testbed made are refused, with how many, rather than mixed in (`force` runs every job
+  again);
 - `leaderboard.md`, `leaderboard.json`: one row per predictor, task and noise level
   (`leaderboard.py`), the same whichever backend ran the jobs and in whatever order they
   finished (the rows are sorted by job first);
 - `top1_against_noise.png` (top-1 over every task, per predictor, against the noise level) and
   `recall_against_false_alarms.png` (each predictor's correction recall against its false
   alarms, over every task, at the lowest noise level).
+
+One evaluation at a time writes a folder: it holds `out/.lock` (`testbed.batch.folder_lock`)
+from before it reads `rows.jsonl` to after the figures; a second one is refused, naming the
+process that holds it.
 """
 
 from __future__ import annotations
@@ -22,8 +29,11 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from testbed.batch import folder_lock
+from testbed.batch.code_digest import code_digest, made_by
 from testbed.batch.pool import Pool
 from testbed.batch.scheduler import run_jobs
+from testbed.errors import BadInput, Problem
 from testbed.evaluate import leaderboard
 from testbed.evaluate.jobs import EvalJob, run_job
 from testbed.report import charts
@@ -67,12 +77,27 @@ def _read(path: Path) -> dict[tuple, dict]:
 
 def evaluate(jobs: list[EvalJob], out: Path, pool: Callable[[], Pool], force: bool = False,
              progress: Callable[[int, int], None] | None = None) -> Evaluation:
-    started = time.perf_counter()
+    """Run the jobs without a line in `out/rows.jsonl` (every job with `force`) on the pool
+    `pool()` makes, holding the folder's lock throughout, and write the leaderboard and figures."""
     out.mkdir(parents=True, exist_ok=True)
+    with folder_lock.hold(folder_lock.lock_of(out)):
+        return _evaluate(jobs, out, pool, force, progress)
+
+
+def _evaluate(jobs: list[EvalJob], out: Path, pool: Callable[[], Pool], force: bool,
+              progress: Callable[[int, int], None] | None) -> Evaluation:
+    started = time.perf_counter()
     path = out / ROWS
+    code = code_digest()
     done = {} if force else _read(path)
     wanted = {job.key: job for job in jobs}
     kept = {k: v for k, v in done.items() if k in wanted}
+    other = [v.get("code") for v in kept.values() if v.get("code") != code]
+    if other:
+        raise BadInput(path, Problem("", f"lines made by this code ({code}) to reuse: the evaluation would have "
+                                         f"reused {len(other)} job(s) made by other code (pass `force` to run every "
+                                         "job again, or give another `out`)",
+                                     f"{len(other)} line(s) with {made_by(other)}"))
     todo = [job for job in jobs if job.key not in kept]
     if force or not path.exists():
         path.write_text("".join(json.dumps(v, sort_keys=True) + "\n" for v in kept.values()))
@@ -84,7 +109,7 @@ def evaluate(jobs: list[EvalJob], out: Path, pool: Callable[[], Pool], force: bo
             for outcome in run_jobs(pool(), run_job, todo):
                 job = outcome.job
                 if outcome.ok:
-                    entry = {"job": job.head(), "rows": outcome.value}
+                    entry = {"job": job.head(), "rows": outcome.value, "code": code}
                     f.write(json.dumps(entry, sort_keys=True) + "\n")
                     f.flush()
                     kept[job.key] = entry

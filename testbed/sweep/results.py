@@ -6,7 +6,9 @@ was written) is dropped on reading. When the sweep ends the file is written agai
 job (file, method, noise, seed), one row per job, through a temporary file and a rename. A
 job with a row is not run again unless asked (`--force` runs every job again, `--retry-errors`
 the ones whose row is an error); a row made from other scenario or task files than the
-sweep's (another digest) is refused rather than mixed in.
+sweep's (another `digest`) is refused rather than mixed in, and so is a row made by other code
+(another `code`, `testbed.batch.code_digest`, or none: a row from before rows named their code),
+saying how many rows the sweep would have reused: `force` runs those jobs again.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import json
 from collections.abc import Iterable
 from pathlib import Path
 
+from testbed.batch.code_digest import made_by
 from testbed.errors import BadInput, Problem
 from testbed.sweep.grid import SweepJob, key_of
 
@@ -41,9 +44,11 @@ def read_rows(path: Path) -> dict[tuple, dict]:
 
 
 def to_run(jobs: list[SweepJob], rows: dict[tuple, dict], path: Path, force: bool = False,
-           retry_errors: bool = False) -> list[SweepJob]:
+           retry_errors: bool = False, code: str | None = None) -> list[SweepJob]:
     """The jobs that have no row yet (all of them with `force`; also those whose row is an
-    error with `retry_errors`). A row of a job made from other files is a BadInput."""
+    error with `retry_errors`). A row of a job made from other files is a BadInput; so is,
+    where `code` (the digest of the code this sweep runs) is given, a row that would be kept
+    but was made by other code."""
     if force:
         return list(jobs)
     stale = [j for j in jobs if j.key in rows and rows[j.key].get("digest") != j.digest]
@@ -51,7 +56,17 @@ def to_run(jobs: list[SweepJob], rows: dict[tuple, dict], path: Path, force: boo
         raise BadInput(path, Problem("", "rows made from the same scenario and task files as this sweep "
                                          "(pass `force` to run those jobs again, or give another `out`)",
                                      f"{len(stale)} row(s) of {stale[0].file} made from other versions"))
-    return [j for j in jobs if j.key not in rows or (retry_errors and rows[j.key].get("error"))]
+    todo = [j for j in jobs if j.key not in rows or (retry_errors and rows[j.key].get("error"))]
+    if code is not None:
+        running = {j.key for j in todo}
+        other = [rows[j.key].get("code") for j in jobs if j.key in rows and j.key not in running
+                 and rows[j.key].get("code") != code]
+        if other:
+            raise BadInput(path, Problem("", f"rows made by this code ({code}) to reuse: the sweep would have "
+                                             f"reused {len(other)} row(s) made by other code (pass `force` to run "
+                                             "those jobs again, or give another `out`)",
+                                         f"{len(other)} row(s) with {made_by(other)}"))
+    return todo
 
 
 class Appender:

@@ -8,6 +8,12 @@ The jobs that have a row already are kept (`results.to_run`); the others go to t
 job the backend could not finish (its worker died twice, it ran past the job timeout, the
 function itself raised) still gets a row, with its error: nothing is lost, and a resumed sweep
 does not run it again unless asked (`retry_errors`).
+
+Each row is stamped with the digest of the code that made it (`code`, from
+`testbed.batch.code_digest`), and rows made by other code are not reused without `force`.
+One sweep at a time writes a folder: the sweep holds `out/.lock` (`testbed.batch.folder_lock`)
+from before it reads the rows on file to after it writes the plot; a second one on the same
+folder is refused, naming the process that holds it.
 """
 
 from __future__ import annotations
@@ -18,6 +24,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from testbed.batch import folder_lock
+from testbed.batch.code_digest import code_digest
 from testbed.batch.pool import Pool
 from testbed.batch.scheduler import run_jobs
 from testbed.sweep import plot, results
@@ -59,11 +67,19 @@ def sweep(jobs: list[SweepJob], out: Path, pool_factory: Callable[[], Pool], tim
           force: bool = False, retry_errors: bool = False, progress: Progress | None = None,
           fn: Callable[[SweepJob], dict] = run_job) -> SweepResult:
     """Run the jobs that have no row in `out` yet, on the pool `pool_factory()` makes (made
-    only when there is something to run), and write the results, the summary and the plot."""
+    only when there is something to run), and write the results, the summary and the plot,
+    holding the folder's lock throughout."""
+    with folder_lock.hold(folder_lock.lock_of(out)):
+        return _sweep(jobs, out, pool_factory, timeout, force, retry_errors, progress, fn)
+
+
+def _sweep(jobs: list[SweepJob], out: Path, pool_factory: Callable[[], Pool], timeout: float | None,
+           force: bool, retry_errors: bool, progress: Progress | None, fn: Callable[[SweepJob], dict]) -> SweepResult:
     started = time.perf_counter()
     path = out / results.FILE
+    code = code_digest()
     rows = results.read_rows(path)
-    todo = results.to_run(jobs, rows, path, force, retry_errors)
+    todo = results.to_run(jobs, rows, path, force, retry_errors, code)
     result = SweepResult(out, len(jobs), kept=len(jobs) - len(todo))
     mine = {j.key: rows[j.key] for j in jobs if j.key in rows}
     counts = _Counts(mine.values())
@@ -74,6 +90,7 @@ def sweep(jobs: list[SweepJob], out: Path, pool_factory: Callable[[], Pool], tim
             for outcome in run_jobs(pool_factory(), fn, todo, timeout):
                 row = outcome.value if outcome.ok else error_row(outcome.job, outcome.error, outcome.seconds)
                 row[MEASURED].update(worker=outcome.worker, attempts=outcome.attempts)
+                row["code"] = code
                 appender.write(row)
                 counts.replace(mine.get(outcome.job.key), row)
                 rows[outcome.job.key] = mine[outcome.job.key] = row
