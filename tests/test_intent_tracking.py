@@ -226,3 +226,59 @@ def test_a_grasp_misread_for_two_frames_is_not_a_step():
     for r in stream:
         tracker.feed(r)
     assert tracker.steps == []
+
+
+def test_a_new_state_is_believed_through_a_misread_frame_without_waiting_longer():
+    """Evidence over time (3 of the last 5 frames): a frame read wrong in the middle of a
+    change neither starts the count again nor makes a state of its own. Blue is placed at
+    t = 1.0; its second frame is misread as the empty table; blue is believed on its fourth
+    frame (t = 1.3), where counting frames in a row would wait for the fifth."""
+    tracker = StateTracker(stacking_encoder())
+    stream = _stream([()], stack_reading) + _stream([("blue",)], stack_reading, start=1.0)
+    stream[11] = stack_reading(("green",), stream[11].time)
+    for r in stream:
+        tracker.feed(r)
+    assert tracker.steps == STACKING.run(["place blue"])
+    assert tracker.step_times == [pytest.approx(1.3)]
+
+
+def test_a_rest_survives_a_few_misread_frames_and_a_moving_hand_is_no_rest():
+    """The open hand rests after placing the cup, and now and then a frame says otherwise (a
+    hand read as holding the pot, no hand found, the CNN reading Grip for three frames): the
+    rest's time counts on, and the stop comes 1.2 s after the rest began. A hand that rests
+    1 s and then moves away is no stop, however the frames around it read."""
+    task = COFFEE
+    tracker = StateTracker(coffee_encoder())
+    t = 0.0
+    for k in range(5):  # the cup in hand, moving
+        tracker.feed(coffee_reading(2, t, hand=(150.0 - 10 * k, 190.0)))
+        t += 0.1
+    rest_began = t
+    for k in range(20):  # placed, and at rest for 2 s
+        kind = k % 6
+        if kind == 2:
+            r = coffee_reading(4, t, hand=(110.0, 190.0))  # "holding the pot"
+        elif kind == 3:
+            r = coffee_reading(3, t)  # no hand found
+        elif k in (13, 14, 15):
+            r = coffee_reading(3, t, hand=(110.0, 190.0), gesture="Grip")
+        else:
+            r = coffee_reading(3, t, hand=(110.0, 190.0))
+        tracker.feed(r)
+        t += 0.1
+    place, stop = Step(1, task.action_index("place cup"), 2), Step(2, task.stop, 2)
+    assert tracker.steps == [place, stop]
+    assert tracker.step_times[1] - rest_began == pytest.approx(1.2, abs=0.25)
+
+    moving = StateTracker(coffee_encoder())
+    t = 0.0
+    for k in range(5):
+        moving.feed(coffee_reading(2, t, hand=(150.0 - 10 * k, 190.0)))
+        t += 0.1
+    for k in range(10):  # rests 1 s ...
+        moving.feed(coffee_reading(3, t, hand=(110.0, 190.0)))
+        t += 0.1
+    for k in range(20):  # ... and moves on, one frame in four misread as holding nothing but still
+        moving.feed(coffee_reading(3, t, hand=(110.0 + (0 if k % 4 == 3 else 8 * k), 190.0)))
+        t += 0.1
+    assert moving.steps == [place]

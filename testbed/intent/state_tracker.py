@@ -4,9 +4,12 @@ Perception reads a state in every camera frame, and now and then it misreads one
 over the cup, a cube half hidden). The tracker turns the stream into the (state, action,
 next_state) steps the model learns from and the suggestion is checked against:
 
-- a new state is believed once it has been read in at least `HOLD_FRAMES` consecutive frames
-  spanning at least `HOLD_SECONDS` (a frame that encodes to no state is no evidence either
-  way): a grasp misread for a frame or two as the hand opens does not count;
+- a new state is believed from evidence over time, not from one frame: once it has been read
+  in at least `HOLD_FRAMES` of the last `VOTE_FRAMES` readable frames, including the latest,
+  since at least `HOLD_SECONDS` ago (a frame that encodes to no state is no evidence either
+  way). Without misreads that is `HOLD_FRAMES` frames in a row, as before; with them, a frame
+  or two read wrong in between neither makes a state (a grasp misread as the hand opens, a
+  random reading) nor delays the one the scene is in;
 - the action of a change a -> b is the action whose effect takes a to b (the task model's
   preconditions and effects); when b is two steps from a (a state too brief to be held),
   the shortest way there; a change no action explains is adopted without a step (counted
@@ -20,7 +23,10 @@ next_state) steps the model learns from and the suggestion is checked against:
   step only after some other step (or state change) since the start or the last stop. A
   human who has done nothing yet has taken no step, however long the hand rests, and a
   second rest with nothing done in between is the same pause. A recorded demonstration's end
-  marks it too (`close_trial`), if it was not seen already. While the robot arm is at work
+  marks it too (`close_trial`), if it was not seen already. A rest survives up to
+  `MISREAD_FRAMES` frames in a row that do not show it (a hand read as holding something, a
+  state change read for a frame): the rest's time counts on, and the stop is taken on a frame
+  that shows the rest. While the robot arm is at work
   (`arm_busy`: the arm knows what it is doing) a resting hand is a human waiting for the
   team, not a stop; and after a step of the arm's (`arm_stepped`) the human has to work
   again before a rest is a stop, as at the start.
@@ -40,7 +46,14 @@ HOLD_SECONDS = 0.2
 """How long a new state must be read, frame after frame, before it is believed."""
 
 HOLD_FRAMES = 3
-"""... and in at least this many frames in a row."""
+"""... and in at least this many frames of the last `VOTE_FRAMES` (in a row, without misreads)."""
+
+VOTE_FRAMES = 5
+"""The readable frames a new state's evidence is counted over."""
+
+MISREAD_FRAMES = 3
+"""The most frames in a row that may contradict a rest without ending it (0.3 s at 10 Hz: a
+hand that really moves on moves for longer)."""
 
 MAX_GAP = 2
 """The most actions one observed change may stand for."""
@@ -70,12 +83,11 @@ class StateTracker:
     unexplained: int = 0
     frames: int = 0
     unreadable: int = 0
-    _candidate: int | None = None
-    _since: float = 0.0
-    _count: int = 0
+    _recent: deque = field(default_factory=lambda: deque(maxlen=VOTE_FRAMES))  # (time, state) of readable frames
     _cues: list[_CueState] = field(default_factory=list)
     _hand: tuple[float, float] | None = None
     _still_since: float | None = None
+    _unrested: int = 0  # frames in a row since the last one that showed the rest
     _worked: bool = False  # a step or a state change since the start or the last stop
 
     def __post_init__(self) -> None:
@@ -97,12 +109,10 @@ class StateTracker:
         s = self.encoder.encode(reading)
         if s is None:
             self.unreadable += 1
-        elif self.state is None:
-            self._hold(s, reading.time, adopt=True)
-        elif s == self.state:
-            self._candidate = None
         else:
-            new += self._hold(s, reading.time)
+            self._recent.append((reading.time, s))
+            if s != self.state:
+                new += self._hold(s, reading.time, adopt=self.state is None)
         self._record(new, reading.time)
         cued = self._watch_cues(reading) + self._watch_stop(reading, arm_busy)
         self._record(cued, reading.time)
@@ -120,6 +130,16 @@ class StateTracker:
         only once the human has worked again."""
         self._worked, self._still_since = False, None
 
+    @property
+    def pending(self) -> bool:
+        """A state other than the believed one is gathering evidence (read in more than one of
+        the recent frames): a rest is not a stop while the scene may be changing."""
+        counts: dict[int, int] = {}
+        for _, s in self._recent:
+            if s != self.state:
+                counts[s] = counts.get(s, 0) + 1
+        return any(n > 1 for n in counts.values())
+
     def close_trial(self) -> Step | None:
         """The demonstration ended: a `stop` step where the task allows one."""
         task = self.task
@@ -135,12 +155,13 @@ class StateTracker:
     # ------------------------------------------------------------------ state changes
 
     def _hold(self, s: int, now: float, adopt: bool = False) -> list[Step]:
-        if s != self._candidate:
-            self._candidate, self._since, self._count = s, now, 0
-        self._count += 1
-        if self._count < self.hold_frames or now - self._since < self.hold_seconds - 1e-9:
+        """The latest frame read `s`: believe it if the recent frames bear it out."""
+        times = [t for t, r in self._recent if r == s]
+        if len(times) < self.hold_frames or now - times[0] < self.hold_seconds - 1e-9:
             return []
-        previous, self.state, self._candidate = self.state, s, None
+        previous, self.state = self.state, s
+        self._recent.clear()
+        self._recent.append((now, s))
         if adopt:
             return []
         self._worked = True
@@ -194,15 +215,22 @@ class StateTracker:
 
     def _watch_stop(self, reading: SceneReading, arm_busy: bool = False) -> list[Step]:
         hand, previous = reading.hand, self._hand
-        self._hand = hand
+        if hand is not None:  # stillness is against the hand last seen (a frame without it is a misread)
+            self._hand = hand
         free = reading.held is None and reading.gesture == "Empty" and hand is not None
-        if arm_busy or not (free and previous is not None and math.dist(hand, previous) <= STILL_PX):
+        if arm_busy:
             self._still_since = None
             return []
+        if not (free and previous is not None and math.dist(hand, previous) <= STILL_PX):
+            self._unrested += 1
+            if self._unrested > MISREAD_FRAMES:
+                self._still_since = None
+            return []
+        self._unrested = 0
         if self._still_since is None:
             self._still_since = reading.time
         task = self.task
-        if (not self._worked or self.state is None or self._candidate is not None
+        if (not self._worked or self.state is None or self.pending
                 or reading.time - self._still_since < STOP_SECONDS - 1e-9
                 or not task.available[self.state, task.stop]):
             return []
