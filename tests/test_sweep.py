@@ -346,3 +346,47 @@ def test_a_recording_on_ray_is_the_same_byte_for_byte(local_ray, tmp_path):
     assert data == (tmp_path / "serial" / "demo.jsonl.gz").read_bytes()
     lines = [json.loads(line) for line in gzip.decompress(data).decode().splitlines()]
     assert [d["trial"] for d in lines] == [0, 1] and all(len(d["readings"]) > 5 for d in lines)
+
+
+def test_image_faults_are_axes_of_their_own():
+    """`--fault light=0,0.5 --fault sensor=0.5`: each level of each fault is a condition, the
+    level 0 of any fault is the one without faults, and each runs at every noise rate; the
+    summary has a cell per fault and level, and pools the scenarios per fault for the plot."""
+    from testbed.sweep.grid import parse_fault_axes
+    from testbed.sweep.summary import ALL, pooled
+
+    assert parse_fault_axes(["light=0,0.5", "sensor=0.5", "light=0.5"]) == ("", "light=0.5", "sensor=0.5")
+    assert parse_fault_axes(None) == ("",)
+    for bad in ("light", "light=", "dark=0.5", "light=1.5"):
+        with pytest.raises(BadInput) as err:
+            parse_fault_axes([bad])
+        assert "--fault" in err.value.message
+    jobs = plan([SHORT], (0, 1), (0.0, 0.1), faults=parse_fault_axes(["light=0,0.5", "sensor=0.5"]))
+    assert len(jobs) == 2 * 2 * 3 and [j.key for j in jobs] == sorted(j.key for j in jobs)
+    assert {j.fault for j in jobs} == {"", "light=0.5", "sensor=0.5"}
+    rows = [{**_row("a.yaml", 0.0, s, True), "fault": f} for f in ("", "light=0.5") for s in range(2)]
+    rows += [{**_row("b.yaml", 0.0, s, s == 0), "fault": "light=0.5"} for s in range(2)]
+    cells = summarise(rows)
+    assert [(c.scenario, c.fault, c.passed, c.runs) for c in cells] == [
+        ("a", "", 2, 2), ("a", "light=0.5", 2, 2), ("b", "light=0.5", 1, 2)]
+    together = pooled(rows)
+    assert [(c.scenario, c.fault_name, c.level, c.passed, c.runs) for c in together] == [
+        (ALL, "", 0.0, 2, 2), (ALL, "light", 0.5, 3, 4)]
+    assert "light=0.5" in table(cells)[2]
+    img = plot.draw_faults(together)
+    assert img.shape == (charts.HEIGHT, charts.WIDTH, 3)
+    assert main(["sweep", str(SHORT), "--fault", "frames=2"]) == 2
+
+
+def test_a_fault_reaches_perception_through_a_sweep_job(tmp_path):
+    """A job with `frames=0.5` runs its scene with 15 % of its frames dropped and 15 % late:
+    the row says how many, and the job without the fault has none."""
+    jobs = plan([SHORT], (0,), (0.0,), faults=("", "frames=0.5"))
+    result = sweep(jobs, tmp_path, SerialPool)
+    clean, faulty = result.rows
+    assert (clean["fault"], faulty["fault"]) == ("", "frames=0.5")
+    assert clean["frame_faults"] == {} and clean["error"] is None and faulty["error"] is None
+    counts = faulty["frame_faults"]
+    assert counts["dropped"] > 0 and counts["late"] > 0
+    share = (counts["dropped"] + counts["late"]) / faulty["frames"]
+    assert 0.15 < share < 0.45  # 0.3 x 0.5 dropped and as many late

@@ -61,6 +61,8 @@ class _Watch:
 class IntentAgent(Agent):
     name = "intent"
 
+    _read = None  # the last observation read (see on_frame)
+
     def __init__(self, perception: PerceptionAgent, predictor: str = "irl", noise: ReadingNoise | None = None,
                  models: tuple[str, ...] | None = None):
         self.perception = perception
@@ -97,6 +99,7 @@ class IntentAgent(Agent):
             self.watches.append(_Watch(fit, session, StateTracker(model.encoder(fit.demonstration.name))))
         self._proposed_for = None
         self._arm_was_busy = False
+        self._read = None  # the last observation read (a dropped frame leaves it in place)
 
     def _arm(self, now: float) -> bool:
         """Whether the arm is at work now; a move that starts puts its action on every model's
@@ -115,8 +118,9 @@ class IntentAgent(Agent):
 
     def on_frame(self, frame) -> None:
         observation = self.perception.latest
-        if observation is None:
-            return
+        if observation is None or observation is self._read:
+            return  # none yet, or the camera's frame was dropped: nothing new to read
+        self._read = observation
         reading = reading_from(observation)
         if self.noise is not None:
             reading = self.noise(reading)

@@ -1,11 +1,12 @@
-"""`testbed sweep FILE...`: scenarios over many seeds and perception-noise levels, on one
-machine or a Ray cluster, with the pass rate of each and a plot.
+"""`testbed sweep FILE...`: scenarios over many seeds, perception-noise levels and image faults,
+on one machine or a Ray cluster, with the pass rate of each and a plot.
 
     testbed sweep tasks/cube_stacking/scenarios/fig10.yaml --seeds 0-19 --perception-noise 0,0.05,0.1,0.2
+    testbed sweep FILE... --seeds 0-19 --fault light=0,0.5,1 --fault sensor=0.5   # image faults
     testbed sweep FILE... --backend ray                          # a local Ray with this machine's cores
     testbed sweep FILE... --backend ray --ray-address HEAD:6379  # a running cluster (ray start --head)
 
-Every (scenario, seed, noise) is one job; each finished job appends its row to
+Every (scenario, seed, noise, fault level) is one job; each finished job appends its row to
 `OUT/results.jsonl`, and a sweep run again with the same `--out` runs only the jobs that have
 no row yet. At the end: the pass rate per scenario and noise level with its 95 % interval
 (printed, and in `OUT/summary.json`) and `OUT/pass_rate.png`. Exit 0 when every job finished
@@ -31,6 +32,9 @@ def register(subparsers) -> None:
                    help="world and noise seeds, like 0-99 or 0-4,10 (default: each file's own seed)")
     p.add_argument("--perception-noise", default="0", metavar="RATES",
                    help="rates at which a frame's reading is replaced by a wrong one, like 0,0.05,0.1,0.2")
+    p.add_argument("--fault", action="append", default=None, metavar="NAME=LEVELS",
+                   help="an image fault and its levels from 0 to 1, like light=0,0.25,0.5 (one --fault per "
+                        "fault: light, camera, sensor, occlusion, frames; each level is a condition)")
     p.add_argument("--predictor", "--method", dest="predictor", default="irl", metavar="PREDICTOR",
                    help="who suggests: irl (default), frequency, markov, bayes, gru, oracle, uniform, "
                         "package.module:Class or path/to/file.py:Class")
@@ -51,10 +55,11 @@ def register(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from testbed.sweep.grid import parse_noise, parse_seeds, plan
+    from testbed.sweep.grid import parse_fault_axes, parse_noise, parse_seeds, plan
 
     seeds = parse_seeds(args.seeds) if args.seeds is not None else None
     noises = parse_noise(args.perception_noise)
+    faults = parse_fault_axes(args.fault)
     backend = args.backend or ("ray" if args.ray_address is not None else "processes")
     if args.ray_address is not None and backend != "ray":
         raise BadInput("--ray-address", Problem("", "--backend ray (or no --backend)", f"--backend {backend}"))
@@ -62,7 +67,7 @@ def run(args: argparse.Namespace) -> int:
         raise BadInput("--jobs", Problem("", "a whole number of at least 1", str(args.jobs)))
     if not args.job_timeout > 0:
         raise BadInput("--job-timeout", Problem("", "seconds, more than 0", str(args.job_timeout)))
-    jobs = plan(args.files, seeds, noises, args.predictor)
+    jobs = plan(args.files, seeds, noises, args.predictor, faults)
     if backend == "ray" and args.ray_address is not None:
         from testbed.batch.ray_pool import check_address
 

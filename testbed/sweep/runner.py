@@ -31,7 +31,7 @@ from testbed.batch.scheduler import run_jobs
 from testbed.sweep import plot, results
 from testbed.sweep.grid import SweepJob, key_of
 from testbed.sweep.job import MEASURED, error_row, run_job
-from testbed.sweep.summary import Cell, summarise
+from testbed.sweep.summary import Cell, pooled, summarise
 
 
 @dataclass
@@ -102,6 +102,8 @@ def _sweep(jobs: list[SweepJob], out: Path, pool_factory: Callable[[], Pool], ti
     result.rows = sorted(mine.values(), key=key_of)
     result.errors = sum(bool(r.get("error")) for r in result.rows)
     result.cells = summarise(result.rows)
+    if any(r.get("fault") for r in result.rows):  # and the pass rate against each fault, all scenarios
+        result.cells += pooled(result.rows)
     (out / "summary.json").write_text(json.dumps([c.to_dict() for c in result.cells], indent=1) + "\n")
     plot.write(result.cells, result.plot)
     result.seconds = time.perf_counter() - started
