@@ -326,3 +326,18 @@ def test_record_keeps_only_trials_of_this_code(tmp_path, code):
     kept = record([_trial_job()], final)
     assert (kept.kept, kept.recorded) == (1, 0) and read_lines(final) == [_trial_line(0, code_digest())]
     assert not lock_path(final).exists()
+
+
+def test_a_finished_recording_of_other_code_is_up_to_date(tmp_path):
+    """The shipped recordings name no code: a finished recording whose trials match the scene
+    stays up to date (the code check is for a resumed partial file, not every edit)."""
+    from testbed.authoring.record import record, write_final
+
+    final = tmp_path / "demo.jsonl.gz"
+    write_final(final, [_trial_line(0, None)])
+
+    def no_pool():
+        raise AssertionError("an up-to-date recording records nothing")
+
+    kept = record([_trial_job()], final, no_pool)
+    assert (kept.kept, kept.recorded) == (1, 0)

@@ -21,9 +21,12 @@ and seeds travel to the workers (each builds its own scene), never live objects,
 that fails (raises, or its worker dies twice) is reported, not fatal.
 
 Each trial's line names the code that recorded it (`code`, `testbed.batch.code_digest`;
-readers of a recording take the fields they know and ignore it): a trial that would be kept
-but was recorded by other code (or names none) is refused, saying how many, unless `force`
-records every trial again. One recording at a time writes a demonstration: `record` holds
+readers of a recording take the fields they know and ignore it): an interrupted recording
+resumed by other code is refused (its partial file's trials would be kept beside trials of
+this code), saying how many, unless `force` records every trial again. A finished recording
+is up to date when its trials match the scene (the digest of what they were made from), as
+before: the code digest says which code made it, and does not make the shipped recordings
+stale at every edit of the package. One recording at a time writes a demonstration: `record` holds
 `<name>.partial.jsonl.lock` beside the partial file (`testbed.batch.folder_lock`) from before
 it reads what is on file to the end; a second one is refused, naming the process holding it.
 """
@@ -167,7 +170,8 @@ def _record(jobs: list[TrialJob], final: Path, pool: Callable[[], Pool], force: 
     result = RecordResult(name, final, len(jobs))
     partial = partial_path(final)
     code = code_digest()
-    existing = {d["trial"]: d for d in read_lines(final)} | {d["trial"]: d for d in read_lines(partial)}
+    resumed = {d["trial"]: d for d in read_lines(partial)}
+    existing = {d["trial"]: d for d in read_lines(final)} | resumed
     planned = {j.trial for j in jobs}
     extra = sorted(t for t in existing if t not in planned)
     if extra and not force:
@@ -177,7 +181,7 @@ def _record(jobs: list[TrialJob], final: Path, pool: Callable[[], Pool], force: 
     done = {j.trial: existing[j.trial] for j in jobs if j.trial in existing and j.matches(existing[j.trial])}
     if force:
         done = {}
-    other = [line.get("code") for line in done.values() if line.get("code") != code]
+    other = [line.get("code") for t, line in done.items() if t in resumed and line.get("code") != code]
     if other:
         raise BadInput(final, Problem("", f"trials recorded by this code ({code}) to keep: the recording would have "
                                           f"kept {len(other)} trial(s) recorded by other code (pass `force` to record "
