@@ -96,14 +96,32 @@ LUMA_FLOOR = 24.0
 
 
 def to_crcb(rgb: np.ndarray) -> np.ndarray:
-    """Shading-normalised chroma (Cr, Cb) of an RGB frame, uint8, H x W x 2.
+    """Shading-normalised chroma (Cr, Cb) of an RGB frame, uint8, H x W x 2 (a float frame,
+    values unclipped, by the same formulas: colours a model predicts rather than pixels).
 
     In YCbCr the chroma of a surface under white light grows with its brightness
     (Cr - 128 is proportional to R - Y), so the shaded side of a forearm has paler chroma
     than its lit side. Scaling the chroma offsets by LUMA_REFERENCE / Y takes that out:
     a surface's normalised (Cr, Cb) is the same lit or in shade. Y below LUMA_FLOOR (black)
     is treated as the floor, so noise in the dark is not amplified without bound."""
-    ycrcb = cv2.cvtColor(rgb, cv2.COLOR_RGB2YCrCb).astype(np.float32)
+    ycrcb = cv2.cvtColor(rgb, cv2.COLOR_RGB2YCrCb).astype(np.float32) if rgb.dtype == np.uint8 else rgb_to_ycrcb(rgb)
     scale = LUMA_REFERENCE / np.maximum(ycrcb[:, :, :1], LUMA_FLOOR)
     chroma = 128.0 + (ycrcb[:, :, 1:3] - 128.0) * scale
     return np.clip(np.round(chroma), 0, 255).astype(np.uint8)
+
+
+def rgb_to_ycrcb(rgb: np.ndarray) -> np.ndarray:
+    """Y, Cr, Cb (OpenCV's 8-bit formulas, unrounded and unclipped) of float RGB, (..., 3)."""
+    rgb = np.asarray(rgb, np.float32)
+    y = rgb @ np.array([0.299, 0.587, 0.114], np.float32)
+    return np.stack([y, 128.0 + 0.713 * (rgb[..., 0] - y), 128.0 + 0.564 * (rgb[..., 2] - y)], axis=-1)
+
+
+def ycrcb_to_rgb(ycrcb: np.ndarray, normalised: bool = False) -> np.ndarray:
+    """RGB (float, unclipped) of Y, Cr, Cb (..., 3), the inverse of `rgb_to_ycrcb`;
+    `normalised`: the chroma is `to_crcb`'s shading-normalised one."""
+    ycc = np.asarray(ycrcb, np.float32)
+    y = ycc[..., 0]
+    scale = np.maximum(y, LUMA_FLOOR) / LUMA_REFERENCE if normalised else 1.0
+    cr, cb = (ycc[..., 1] - 128.0) * scale, (ycc[..., 2] - 128.0) * scale
+    return np.stack([y + 1.403 * cr, y - 0.714 * cr - 0.344 * cb, y + 1.773 * cb], axis=-1)

@@ -15,6 +15,21 @@ removed), and keeps the last reading while a thing is hidden. The motion layer h
 the eye cannot: a closed hand against a prop has taken it, and the hand opening lets go of
 it where it was last seen (onto the stack, if it was brought down over it) — the paper's
 state is the object layer and the gesture together.
+
+Colours are learnt under one light, through one clean camera; two things keep them when the
+camera is worse (measured in tools/bench/bench_perception.py's `faults`):
+- The light followed through clipping. The grey-world gains undo a lamp's colour and strength
+  until a channel saturates: a blue cube under a cold, bright lamp clips in blue and is paler
+  after white balance than it was learnt. In balanced values the clip sits at 255 x gain for a
+  channel whose gain is below 1, so each learnt colour is judged as it must look under this
+  frame's gains: its RGB capped there (`followed`; nothing changes at gains of 1 or more).
+- Chroma direction for the saturated colours. Blur, noise and JPEG's coarse chroma mix a 6-pixel
+  cube with the table around it: its chroma shrinks towards grey but keeps its direction (a
+  blue cube stays blue, only paler). A colour whose chroma is far from grey (CHROMATIC) matches
+  by the angle of its chroma (within HUE_TOLERANCE) and by how far from grey it is (down to
+  SATURATION[0] of the learnt, up to SATURATION[1]), with a looser luma (LUMA_SCALE); the greys
+  (a steel pot, a white cup, the table) keep their box in Y, Cr, Cb, since only it tells them
+  apart. Which pixels stand out of the table is the depth's to say, and depth is not blurred.
 """
 
 from __future__ import annotations
@@ -24,7 +39,13 @@ from dataclasses import dataclass, field
 import cv2
 import numpy as np
 
-from testbed.perception.images import apply_gains, check_rgb, grey_world_gains
+from testbed.perception.images import (
+    apply_gains,
+    check_rgb,
+    grey_world_gains,
+    rgb_to_ycrcb,
+    ycrcb_to_rgb,
+)
 
 LIFTED = 0.03  # a prop this much higher than at rest is off the table: in a hand
 SEARCH = 0.2  # metres around where a prop was last seen (it cannot have gone further in a frame)
@@ -36,11 +57,48 @@ HINTED_REACH = 0.2  # ... or this close, if the gesture is the one for that prop
 RETRY_FRAMES = 4  # a hand that closed on nothing keeps looking this many frames (see _update_held)
 SEEN_MIN_PIXELS = 4
 TOP_PERCENTILE = 95  # a prop's top: this percentile of its pixels' heights (at set-up and at run time)
+CHROMATIC = 24.0  # a colour this far from grey (|Cr - 128, Cb - 128|) is judged by its chroma's direction
+HUE_TOLERANCE = np.radians(20.0)  # ... within this angle of the learnt direction
+SATURATION = (0.45, 1.4)  # ... and this share of the learnt distance from grey
+LUMA_SCALE = 2.0  # ... with its luma tolerance this much wider
+CONTENT_TOLERANCE = 18.0  # a content's disc is within this of the colour it was shown (max over Y, Cr, Cb)
 
 
 def _ycc(rgb: np.ndarray) -> np.ndarray:
     """Y, Cr, Cb as float32 (plain, not shading-normalised: props are told apart by luma too)."""
     return cv2.cvtColor(rgb, cv2.COLOR_RGB2YCrCb).astype(np.float32)
+
+
+def followed(colours: np.ndarray, gains: np.ndarray) -> np.ndarray:
+    """Learnt balanced colours (N x 3, Y Cr Cb) as a frame balanced by `gains` shows them: each
+    channel capped at 255 x gain where the gain is below 1 (the sensor clipped it before the
+    grey world scaled it down; the module doc). Unchanged where every gain is 1 or more."""
+    caps = 255.0 * np.minimum(np.asarray(gains, np.float32), 1.0)
+    colours = np.asarray(colours, np.float32)
+    if caps.min() >= 255.0:
+        return colours
+    return rgb_to_ycrcb(np.minimum(np.clip(ycrcb_to_rgb(colours), 0, 255), caps))
+
+
+def colour_distance(ycc: np.ndarray, centre, tolerance) -> np.ndarray:
+    """How far each pixel (..., 3) is from a learnt colour, in units of its tolerance (a
+    match is <= 1): for a chromatic colour, by its chroma's direction and distance from grey
+    and a looser luma; for a grey one, the largest of |dY|, |dCr|, |dCb| over their tolerances
+    (the module doc)."""
+    centre = np.asarray(centre, np.float32)
+    tolerance = np.asarray(tolerance, np.float32)
+    chroma = centre[1:] - 128.0
+    radius = float(np.hypot(*chroma))
+    if radius < CHROMATIC:
+        return (np.abs(ycc - centre) / tolerance).max(axis=-1)
+    cr, cb = ycc[..., 1] - 128.0, ycc[..., 2] - 128.0
+    r = np.hypot(cr, cb)
+    cos = (cr * chroma[0] + cb * chroma[1]) / (np.maximum(r, 1e-3) * radius)
+    hue = np.arccos(np.clip(cos, -1.0, 1.0)) / HUE_TOLERANCE
+    share = r / radius
+    saturation = np.maximum((1.0 - share) / (1.0 - SATURATION[0]), (share - 1.0) / (SATURATION[1] - 1.0))
+    luma = np.abs(ycc[..., 0] - centre[0]) / (LUMA_SCALE * tolerance[0])
+    return np.maximum(np.maximum(hue, saturation), luma)
 
 
 @dataclass(frozen=True)
@@ -212,7 +270,8 @@ class ObjectLayer:
         what is under it; `hand`: the hand alone (what can hold things); `hand_closed`: whether
         the gesture is a grasp (anything but Empty), None when no gesture was read."""
         rgb = check_rgb(rgb, "overhead frame")
-        ycc = _ycc(apply_gains(rgb, grey_world_gains(rgb)))
+        gains = grey_world_gains(rgb)
+        ycc = _ycc(apply_gains(rgb, gains))
         heights = _heights(depth, intrinsics, self.geometry.table_height)
         near_hand = None
         grasping = hand if hand is not None else skin
@@ -220,7 +279,7 @@ class ObjectLayer:
             reach = max(3, int(round(0.015 / _mpp(intrinsics, self.geometry.table_height))))
             near_hand = cv2.dilate(grasping.astype(np.uint8), np.ones((reach, reach), np.uint8)).astype(bool)
         sightings = {}
-        owner = self._assign(ycc, heights, intrinsics, skin)
+        owner = self._assign(ycc, heights, intrinsics, skin, gains)
         for index, (name, look) in enumerate(self.model.props.items()):
             seen = self._find(look, owner == index, heights, depth, intrinsics, near_hand)
             if seen is not None:
@@ -235,7 +294,7 @@ class ObjectLayer:
         self._update_held(sightings, hand_point, hand_closed, gesture)
         self._update_stack(sightings, skin, intrinsics)
         for name in self.model.contents:
-            self._update_content(name, sightings, ycc, heights, intrinsics)
+            self._update_content(name, sightings, ycc, heights, intrinsics, gains)
         if self.held is not None:
             self.areas[self.held] = "held"
         hidden = tuple(n for n in self.model.props if n not in sightings)
@@ -304,11 +363,12 @@ class ObjectLayer:
 
     # ------------------------------------------------------------------ finding props
 
-    def _assign(self, ycc, heights, intrinsics, skin) -> np.ndarray:
+    def _assign(self, ycc, heights, intrinsics, skin, gains) -> np.ndarray:
         """Each pixel's prop (index into the model's props, -1 for none): the one whose colour
-        is nearest (in units of its tolerance), among those whose pixels could be there: standing
-        out of the table by at least half the prop's height (colour alone confuses a white cup
-        and a grey pot with the table and the robot) and near where the prop was last seen."""
+        is nearest (`colour_distance` to its colours as this frame's light shows them,
+        `followed`), among those whose pixels could be there: standing out of the table by at
+        least half the prop's height (colour alone confuses a white cup and a grey pot with
+        the table and the robot) and near where the prop was last seen."""
         best = np.full(ycc.shape[:2], np.inf, np.float32)
         owner = np.full(ycc.shape[:2], -1, np.int32)
         for index, look in enumerate(self.model.props.values()):
@@ -317,8 +377,9 @@ class ObjectLayer:
                 continue
             r0, r1, c0, c1 = window
             patch = ycc[r0:r1, c0:c1]
-            distance = np.min([(np.abs(patch - np.asarray(centre, np.float32)) / np.asarray(tol, np.float32)).max(axis=2)
-                               for centre, tol in look.colours], axis=0)
+            centres = followed([c for c, _ in look.colours], gains)
+            distance = np.min([colour_distance(patch, centre, tol)
+                               for centre, (_, tol) in zip(centres, look.colours)], axis=0)
             h = heights[r0:r1, c0:c1]
             distance[(h <= max(0.004, 0.5 * look.rest_height)) | (h >= self._highest(look))] = np.inf
             better = (distance <= 1.0) & (distance < best[r0:r1, c0:c1])
@@ -409,12 +470,13 @@ class ObjectLayer:
 
     # ------------------------------------------------------------------ the containers
 
-    def _update_content(self, name: str, sightings, ycc, heights, intrinsics) -> None:
+    def _update_content(self, name: str, sightings, ycc, heights, intrinsics, gains) -> None:
         """A container's content: the colour at the content's depth in its mouth (so a spoon or
         a spout over it is not read as content), nearest to the colours it was shown; kept while
         the mouth is hidden. A pot tilted over a cup can hide all but a sliver of it, too little
         to find the cup by: a container nobody holds has not moved, so the sliver is read where
-        it was last seen whole."""
+        it was last seen whole. The colours it was shown are judged as this frame's light shows
+        them (`followed`)."""
         seen = sightings.get(name)
         if seen is not None and not seen.lifted and not seen.partial:
             self._resting[name] = seen
@@ -436,13 +498,13 @@ class ObjectLayer:
         disc &= np.abs(heights[r0:r1, c0:c1] - surface) < 0.012
         shown = self.model.contents[name]
         names = list(shown)
-        prototypes = np.array([shown[n] for n in names], np.float32)
+        prototypes = followed(np.array([shown[n] for n in names], np.float32), gains)
         pixels = ycc[r0:r1, c0:c1][disc]
         if not len(pixels):
             return
         distance = np.abs(pixels[:, None, :] - prototypes[None]).max(axis=2)
         nearest = distance.argmin(axis=1)
-        ok = distance[np.arange(len(pixels)), nearest] < 18.0
+        ok = distance[np.arange(len(pixels)), nearest] < CONTENT_TOLERANCE
         if ok.sum() < SEEN_MIN_PIXELS:
             return  # hidden (a spout, a spoon or a hand over it): keep the last reading
         votes = np.bincount(nearest[ok], minlength=len(names))

@@ -11,11 +11,23 @@ images are binarized into skin and non-skin areas ... filtered to remove unexpec
   pixel that is a table read instead of a mixture evaluation (about 1.6 ms against 80 ms on
   a 640 x 480 frame). The threshold on the log-likelihood keeps `recall` of the training skin.
 - Filtering: morphological opening then closing, and only components of a hand's size.
+
+Two things keep the mask when the camera is worse than the one it was fit on (measured in
+tools/bench/bench_perception.py's `faults`):
+- The light followed through clipping. A brighter lamp clips a channel before the grey world
+  can undo it: skin's red saturates under a warm, bright lamp and the balanced pixel is paler
+  than any skin the model saw. In balanced values the sensor's clip sits at 255 x gain (the
+  frame's own grey-world gain for that channel), so the skin a frame can show is each skin
+  colour with its channels capped there; `sure(gains)` adds the chroma those capped colours
+  have to the table (nothing changes at a gain of 1 or more: no channel brighter than the fit).
+- Hysteresis. Noise, blur and above all JPEG's coarse chroma smear a finger's chroma towards
+  the table's: pixels up to WEAK_MARGIN nats below the threshold are skin where they join sure
+  skin (an isolated near-miss is still not), as Canny joins weak edges to strong ones.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import cv2
@@ -29,6 +41,7 @@ from testbed.perception.images import (
     grey_world,
     grey_world_gains,
     to_crcb,
+    ycrcb_to_rgb,
 )
 
 #: Components whose area is outside this range (square metres at the table) are not hands:
@@ -39,6 +52,10 @@ MARGIN = 1.0
 #: Floor on each component's variances (chroma levels squared): rendered skin is far more
 #: uniform than real skin, and without a floor the mixture fits the renderer, not skin.
 VARIANCE_FLOOR = 25.0
+#: How far (nats) below the threshold a pixel joined to sure skin may be (see the module doc).
+WEAK_MARGIN = 5.0
+#: The lamp followed: skin's brightness range the capped colours are drawn from (Y, balanced).
+SKIN_LUMA = (40.0, 255.0)
 
 
 @dataclass(frozen=True)
@@ -55,6 +72,9 @@ class SkinModel:
     covariances: np.ndarray  # (K, 2, 2)
     threshold: float  # on the mixture's log-density
     lut: np.ndarray | None = None  # (256, 256) bool over (Cr, Cb)
+    _density: np.ndarray | None = field(default=None, init=False, repr=False)
+    _weak: np.ndarray | None = field(default=None, init=False, repr=False)
+    _followed: dict = field(default_factory=dict, init=False, repr=False)  # capped gains -> sure LUT
 
     def __post_init__(self) -> None:
         if self.lut is None:
@@ -90,18 +110,57 @@ class SkinModel:
         return logsumexp(np.stack(parts, axis=1), axis=1).reshape(np.shape(crcb)[:-1])
 
     def _bake(self) -> np.ndarray:
-        cr, cb = np.meshgrid(np.arange(256), np.arange(256), indexing="ij")
-        return self.log_density(np.stack([cr, cb], axis=-1)) >= self.threshold
+        return self.density >= self.threshold
+
+    @property
+    def density(self) -> np.ndarray:
+        """The log-density over every (Cr, Cb) cell, float32 (256, 256), computed once."""
+        if self._density is None:
+            cr, cb = np.meshgrid(np.arange(256), np.arange(256), indexing="ij")
+            self._density = self.log_density(np.stack([cr, cb], axis=-1)).astype(np.float32)
+        return self._density
+
+    @property
+    def weak(self) -> np.ndarray:
+        """The lookup table WEAK_MARGIN nats below the threshold (hysteresis' lower bound)."""
+        if self._weak is None:
+            self._weak = self.density >= self.threshold - WEAK_MARGIN
+        return self._weak
+
+    def sure(self, gains: np.ndarray) -> np.ndarray:
+        """The lookup table of sure skin in a frame balanced by `gains`: the model's own, and,
+        where a gain is below 1 (that channel brighter than when fit, so clipped at 255 x gain
+        in balanced values), the chroma of every skin colour with its channels capped there
+        (the module doc). Cached by the caps, on a grid of 1/64."""
+        caps = np.floor(np.minimum(np.asarray(gains, float), 1.0) * 64) / 64
+        if caps.min() >= 1.0:
+            return self.lut
+        key = tuple(caps)
+        if key not in self._followed:
+            if len(self._followed) > 64:
+                self._followed.clear()
+            self._followed[key] = self.lut | _capped_cells(self.lut, 255.0 * caps)
+        return self._followed[key]
 
     # ------------------------------------------------------------------ use
 
     def classify(self, rgb: np.ndarray, gains: np.ndarray | None = None) -> np.ndarray:
-        """Skin (True) / non-skin per pixel, by the lookup table, before any filtering.
-        `gains`: white-balance gains (default: the frame's own grey world)."""
+        """Skin (True) / non-skin per pixel, before the morphological filtering: sure skin by
+        the lookup table (following the light, `sure`), and the near misses joined to it
+        (hysteresis, the module doc). `gains`: white-balance gains (default: the frame's own
+        grey world)."""
         rgb = check_rgb(rgb)
-        balanced = apply_gains(rgb, grey_world_gains(rgb) if gains is None else gains)
-        crcb = to_crcb(balanced)
-        return self.lut[crcb[:, :, 0], crcb[:, :, 1]]
+        gains = grey_world_gains(rgb) if gains is None else np.asarray(gains, float)
+        crcb = to_crcb(apply_gains(rgb, gains))
+        sure = self.sure(gains)[crcb[:, :, 0], crcb[:, :, 1]]
+        if not sure.any():
+            return sure
+        near = (self.weak[crcb[:, :, 0], crcb[:, :, 1]] | sure).astype(np.uint8)
+        count, labels = cv2.connectedComponents(near, connectivity=8)
+        joined = np.zeros(count, bool)
+        joined[labels[sure]] = True
+        joined[0] = False
+        return joined[labels]
 
     def segment(self, rgb: np.ndarray, metres_per_pixel: float, gains: np.ndarray | None = None,
                 region: np.ndarray | None = None) -> SkinMask:
@@ -142,6 +201,21 @@ class SkinModel:
         if model.means.shape != (len(model.weights), 2):
             raise BadInput(file, Problem("means", f"({len(model.weights)}, 2)", str(model.means.shape)))
         return model
+
+
+def _capped_cells(lut: np.ndarray, caps: np.ndarray) -> np.ndarray:
+    """The (Cr, Cb) cells that skin colours (each sure cell of `lut` at every brightness of
+    SKIN_LUMA) take when their balanced channels are capped at `caps` (R, G, B); grown by a
+    cell, since the brightnesses are sampled."""
+    cells = np.argwhere(lut).astype(np.float32)
+    luma = np.linspace(*SKIN_LUMA, 24, dtype=np.float32)
+    ycc = np.stack(np.broadcast_arrays(luma[None, :], cells[:, :1], cells[:, 1:]), axis=-1).reshape(-1, 3)
+    rgb = ycrcb_to_rgb(ycc, normalised=True)
+    rgb = rgb[((rgb >= 0) & (rgb <= 255)).all(axis=1)]
+    seen = to_crcb(np.minimum(rgb, caps.astype(np.float32))[None])[0]
+    out = np.zeros_like(lut)
+    out[seen[:, 0], seen[:, 1]] = True
+    return cv2.dilate(out.astype(np.uint8), np.ones((3, 3), np.uint8)).astype(bool)
 
 
 def skin_samples(rgb: np.ndarray, truth: np.ndarray, limit: int | None = None,
