@@ -116,7 +116,15 @@ class GestureFrames:
             p.resetBasePositionAndOrientation(prop.uid, pose.position, pose.orientation,
                                               physicsClientId=prop.client)
 
-    def sample(self, rng: np.random.Generator) -> Sample:
+    def sample(self, rng: np.random.Generator, faults=None) -> Sample:
+        """One labelled sample; `faults` (`perception.faults.ImageFaults`): what the camera
+        does wrong to this sample's frames (see `crop_from_scene`)."""
+        self.stage(rng)
+        return self.read(rng, faults)
+
+    def stage(self, rng: np.random.Generator) -> None:
+        """Pose the hand (a gesture, a prop in it) and light the scene for the next sample;
+        `read` then reads it, as often as wanted (under different faults, say)."""
         gesture = GESTURES[rng.integers(len(GESTURES))]
         transitive = rng.random() < TRANSITIVE_SHARE
         fingers = gesture_vector(gesture, 0.08, rng)
@@ -129,14 +137,30 @@ class GestureFrames:
         holding = HOLDS[gesture]
         self._place(self._pose(gesture, rng), fingers, holding)
         self.world.camera.light = random_light(rng)
-        crop = self.crop_from_scene(rng)
+        self._staged = (gesture, transitive)
+
+    def read(self, rng: np.random.Generator | None, faults=None, time: float | None = None) -> Sample:
+        """The staged sample through the pipeline (`crop_from_scene`)."""
+        gesture, transitive = self._staged
+        crop = self.crop_from_scene(rng, faults, time)
         return Sample(crop, GESTURES.index(gesture), gesture, transitive)
 
-    def crop_from_scene(self, rng: np.random.Generator | None = None) -> np.ndarray | None:
-        """The run-time pipeline on the scene as it is: overview, hand, close-up, crop."""
+    def crop_from_scene(self, rng: np.random.Generator | None = None, faults=None,
+                        time: float | None = None) -> np.ndarray | None:
+        """The run-time pipeline on the scene as it is: overview, hand, close-up, crop.
+        `faults` (`ImageFaults`), if given, acts on the overview and the close-up after the
+        camera's own noise, as `PerceptionAgent.on_frame` applies them (a dropped frame: no
+        crop); `time`: the frame's time for them (an occluder passes by the clock)."""
         world = self.world
         overview = world.render()
+        if time is not None:
+            overview = replace(overview, time=time)
         seen = _noisy(overview.rgb, rng)
+        if faults is not None:
+            faulty = faults.overview(replace(overview, rgb=seen))
+            if faulty is None:
+                return None
+            seen = faulty.rgb
         gains = grey_world_gains(seen)
         fix = working_hand(self.skin.segment(seen, self.overview_mpp, gains, self.region), self.overview_mpp)
         if fix is None:
@@ -145,7 +169,10 @@ class GestureFrames:
                                   (self.sensor, self.sensor), self.sensor_focal, world.camera.spec.distance)
         close = world.camera.render_window(world.time, centre, size, (self.sensor, self.sensor))
         middle = (close.rgb.shape[1] / 2, close.rgb.shape[0] / 2)
-        near = working_hand(self.skin.segment(_noisy(close.rgb, rng), self.window_mpp, gains), self.window_mpp, middle,
+        close_rgb = _noisy(close.rgb, rng)
+        if faults is not None:
+            close_rgb = faults.close_up(close_rgb, self.window_mpp)
+        near = working_hand(self.skin.segment(close_rgb, self.window_mpp, gains), self.window_mpp, middle,
                             fix.pose.axis)
         if near is None:
             return None

@@ -1,9 +1,16 @@
 """Benchmark perception: the per-frame cost of each step beside the render it reads, the full
-GMM against its lookup table, and the close-up's accuracy against its render time.
+GMM against its lookup table, perception's accuracy clean and under image faults, and the
+close-up's accuracy against its render time.
 
-    python tools/bench/bench_perception.py [--frames 30] [--curve] [--curve-n 1500]
+    python tools/bench/bench_perception.py [--frames 30] [--seeds 1] [--gesture-n 150]
+        [--faults light,camera,sensor,occlusion,frames] [--levels 0.25,0.5,1] [--jobs 2]
+        [--curve] [--curve-n 1500]
 
-Prints one JSON object. `--curve` also trains a small modified CNN for each close-up sensor
+Prints one JSON object. `object_layer`: every 10 Hz frame of whole scripted runs (RUNS, `--seeds`
+runs per task) scored against ground truth. `faults`: the same runs, and both gesture CNNs on
+`--gesture-n` rendered hands, clean and under each image fault (perception/faults.py) at each
+level, the faults applied to the frames before perception sees them (about 4 minutes on two
+cores by default; `--seeds 3 --gesture-n 500` for tighter figures). `--curve` also trains a small modified CNN for each close-up sensor
 resolution (256: no close-up, the overhead frame itself; then 384, 512, 768) on the same
 seeded frames and scores it on fresh ones: the accuracy-against-render-time curve from which
 the sensor resolution was chosen (takes a few minutes).
@@ -13,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 import time
 
 import numpy as np
@@ -21,6 +29,7 @@ import torch
 from testbed.app.perception_agent import PerceptionAgent
 from testbed.machine import describe_machine
 from testbed.perception.calibration import calibrate
+from testbed.perception.faults import FAULTS, parse_faults
 from testbed.perception.gesture_cnn import predict
 from testbed.perception.hands import working_hand
 from testbed.perception.images import grey_world_gains, to_crcb
@@ -106,32 +115,153 @@ def curve(n: int, sensors=(256, 384, 512, 768)) -> list[dict]:
 RUNS = {"cube_stacking": ["place blue", "place red", "remove red", "place green", "place red", "stop"],
         "coffee_making": ["grasp cup", "place cup", "grasp spoon", "spoon up coffee", "place spoon", "grasp pot",
                           "pour water", "place pot", "stop"]}
+SCORES = ("stack", "cup_content", "held", "gesture")
+LEVELS = (0.25, 0.5, 1.0)
+GESTURE_SEED = 7  # not a training seed (1000, 1001): `testbed gestures eval --seed 7`'s frames
 
 
-def object_layer_accuracy(seeds) -> dict:
-    """Every camera frame (10 Hz) of whole scripted runs, scored against ground truth."""
+def _condition(fault: str | None, level: float) -> dict[str, float]:
+    return {} if fault is None else {fault: level}
+
+
+def object_layer_run(task: str, seed: int, fault: str | None = None, level: float = 0.0, reader=None) -> dict:
+    """Every camera frame (10 Hz) of one whole scripted run through `PerceptionAgent`, with the
+    image faults at their level (seeded by the run's seed), each frame's latest reading scored
+    against ground truth (`reading_from_truth`): the stack in order, the cup's content, the
+    prop in the hand, the gesture. A dropped frame leaves the last reading standing, as in
+    the loop."""
+    from testbed.app.readings import reading_from, reading_from_truth
+    from testbed.perception.faults import ImageFaults
+
+    levels = _condition(fault, level)
+    world = World.build(task, seed=seed)
+    agent = PerceptionAgent(reader, faults=ImageFaults(levels, seed) if levels else None)
+    agent.reset(world)
+    ok = dict.fromkeys(SCORES, 0)
+    frames = 0
+    try:
+        for name in RUNS[task]:
+            world.human.start(name)
+            while world.human.busy:
+                world.step()
+                if not world.camera.due(world.time):
+                    continue
+                agent.on_frame(world.render())
+                frames += 1
+                if agent.latest is None:
+                    continue
+                o, t = reading_from(agent.latest), reading_from_truth(world)
+                ok["stack"] += o.stack == t.stack
+                ok["cup_content"] += o.contents.get("cup") == t.contents.get("cup")
+                ok["held"] += o.held == t.held
+                ok["gesture"] += o.gesture == t.gesture
+    finally:
+        world.close()
+    return {"frames": frames, **ok}
+
+
+def _shares(runs: list[dict], seeds: list[int]) -> dict:
+    frames = sum(r["frames"] for r in runs)
+    return {"frames": frames, "seeds": seeds, **{k: round(sum(r[k] for r in runs) / frames, 4) for k in SCORES}}
+
+
+def gestures_under_faults(n: int, conditions, seed: int = GESTURE_SEED, weights=None) -> dict:
+    """Both gesture CNNs' accuracy on `n` rendered hands (testbed/training/gesture_data.py: a
+    random gesture, pose, prop and light each) under each condition: the same scene read once
+    per condition, the faults applied to its overview (where the hand is found) and to its
+    close-up, after the camera's own noise (the same noise for every condition). Light, camera,
+    sensor and occlusion draw their lamp, knock and pass from the sample's own seed (so the
+    four lamps, warm or cold, brighter or dimmer, are all in the set), an occluder's pass from a
+    random moment of its period. A hand not found counts as wrong. (Dropped and late frames
+    act on time, not on a frame's pixels: they are measured over the runs, `object_layer_run`,
+    gesture included.)"""
+    from testbed.perception.faults import PASS_PERIOD_S, ImageFaults
+    from testbed.perception.gesture_cnn import predict
+    from testbed.perception.weights_store import load_models
+    from testbed.training.gesture_data import GestureFrames
+
+    torch.set_num_threads(1)
+    models, skin, _ = load_models(*([weights] if weights else []))
+    frames = GestureFrames(skin=skin)
+    rng = np.random.default_rng(seed)
+    tally = {c: {"modified": 0, "traditional": 0, "missing": 0} for c in conditions}
+    try:
+        for k in range(n):
+            frames.stage(rng)
+            moment = float(np.random.default_rng([seed, k]).uniform(0.0, PASS_PERIOD_S))
+            for c in conditions:
+                levels = _condition(*c)
+                faults = ImageFaults(levels, seed * 100_003 + k) if levels else None
+                sample = frames.read(np.random.default_rng([seed, k, 1]), faults, moment)
+                if sample.crop is None:
+                    tally[c]["missing"] += 1
+                    continue
+                crop = np.asarray(sample.crop, np.float32)[None]
+                for name in ("modified", "traditional"):
+                    tally[c][name] += int(predict(models[name], crop)[0][0] == sample.label)
+    finally:
+        frames.close()
+    return {c: {"modified": round(t["modified"] / n, 4), "traditional": round(t["traditional"] / n, 4),
+                "missing": t["missing"], "n": n} for c, t in tally.items()}
+
+
+def _job(job):
+    kind, args, weights = job
+    if kind == "gestures":
+        return job, gestures_under_faults(*args, weights=weights)
+    task, seed, fault, level = args
+    return job, object_layer_run(task, seed, fault, level, _reader(weights))
+
+
+_READERS = {}
+
+
+def _reader(weights):
+    from testbed.perception.pipeline import GestureReader
+
+    if weights not in _READERS:
+        torch.set_num_threads(1)
+        _READERS[weights] = GestureReader.from_weights(*([weights] if weights else []))
+    return _READERS[weights]
+
+
+def under_faults(faults, levels, seeds, gesture_n: int, jobs: int, weights: str | None = None) -> dict:
+    """The gesture CNNs and the object layer, clean and under each fault at each level
+    (perception/faults.py), in `jobs` processes: {"gestures": {fault: {level: ...}}, ...};
+    `weights`: a folder of other weights than the committed ones."""
+    conditions = [(None, 0.0)] + [(f, lv) for f in faults for lv in levels]
+    work = [("objects", (task, seed, f, lv), weights) for f, lv in conditions for task in RUNS for seed in seeds]
+    if gesture_n:
+        on_pixels = tuple(c for c in conditions if c[0] != "frames")
+        work.insert(0, ("gestures", (gesture_n, on_pixels), weights))
+    results = {}
+    if jobs <= 1:
+        results = dict(_job(w) for w in work)
+    else:
+        import multiprocessing as mp
+
+        with mp.get_context("spawn").Pool(jobs) as pool:
+            results = dict(pool.imap_unordered(_job, work))
+    out = {"levels": list(levels), "gestures": {}, "object_layer": {}}
+    if gesture_n:
+        out["gestures"] = _by_fault({c: r for c, r in results[work[0]].items()})
+    runs = {}
+    for (kind, args, _), r in results.items():
+        if kind == "objects":
+            task, _, f, lv = args
+            runs.setdefault((f, lv), {}).setdefault(task, []).append(r)
+    out["object_layer"] = _by_fault({c: {task: _shares(rs, list(seeds)) for task, rs in sorted(by_task.items())}
+                                     for c, by_task in runs.items()})
+    return out
+
+
+def _by_fault(by_condition: dict) -> dict:
     out = {}
-    for task, actions in RUNS.items():
-        ok = {"stack": 0, "cup_content": 0, "held": 0, "gesture": 0}
-        frames = 0
-        for seed in seeds:
-            world = World.build(task, seed=seed)
-            agent = PerceptionAgent()
-            agent.reset(world)
-            for name in actions:
-                world.human.start(name)
-                while world.human.busy:
-                    world.step()
-                    if world.camera.due(world.time):
-                        agent.on_frame(world.render())
-                        o, t = agent.latest, world.task_state()
-                        frames += 1
-                        ok["stack"] += o.objects.stack == t.stack
-                        ok["cup_content"] += o.objects.contents.get("cup") == t.contents.get("cup")
-                        ok["held"] += o.objects.held == t.held["hand_right"]
-                        ok["gesture"] += o.gesture == t.gestures["hand_right"]
-            world.close()
-        out[task] = {"frames": frames, "seeds": list(seeds), **{k: round(v / frames, 4) for k, v in ok.items()}}
+    for (fault, level), value in by_condition.items():
+        if fault is None:
+            out["clean"] = value
+        else:
+            out.setdefault(fault, {})[f"{level:g}"] = value
     return out
 
 
@@ -140,10 +270,28 @@ def main() -> None:
     parser.add_argument("--frames", type=int, default=30)
     parser.add_argument("--curve", action="store_true")
     parser.add_argument("--curve-n", type=int, default=1500)
-    parser.add_argument("--seeds", type=int, default=3, help="runs per task for the object layer's accuracy")
+    parser.add_argument("--seeds", type=int, default=1,
+                        help="runs per task for the object layer's accuracy (seeds 0..N-1; 0: skip the runs)")
+    parser.add_argument("--faults", default=",".join(FAULTS),
+                        help=f"image faults to measure under (default all: {','.join(FAULTS)}; '' for none)")
+    parser.add_argument("--levels", default=",".join(f"{v:g}" for v in LEVELS), help="fault levels (0..1)")
+    parser.add_argument("--gesture-n", type=int, default=150,
+                        help="rendered hands per condition for the CNNs' accuracy (0: skip)")
+    parser.add_argument("--jobs", type=int, default=2, help="processes for the runs under faults")
+    parser.add_argument("--weights", default=None, help="a folder of weights to score (default: the committed)")
     args = parser.parse_args()
+    faults = [f for f in args.faults.split(",") if f]
+    for f in faults:
+        parse_faults(f"{f}=0")  # BadInput naming --fault for an unknown one
+    levels = [float(v) for v in args.levels.split(",") if v]
+    started = time.perf_counter()
     out = {"benchmark": "perception", "machine": describe_machine(),
-           "per_frame": pipeline(args.frames), "object_layer": object_layer_accuracy(range(args.seeds))}
+           "command": " ".join(["python tools/bench/bench_perception.py", *sys.argv[1:]]),
+           "per_frame": pipeline(args.frames)}
+    measured = under_faults(faults, levels, range(args.seeds), args.gesture_n, args.jobs, args.weights)
+    out["object_layer"] = measured["object_layer"].get("clean", {})
+    out["faults"] = measured
+    out["faults_seconds"] = round(time.perf_counter() - started, 1)
     if args.curve:
         out["accuracy_against_render_time"] = curve(args.curve_n)
     print(json.dumps(out, indent=1))

@@ -1,0 +1,256 @@
+"""Image-level camera faults (perception/faults.py) and perception under them.
+
+Each fault acts on a rendered frame of the cube-stacking scene: seeded and deterministic, the
+identity at level 0, more at a higher level, each the change it names. Then what the perception
+layers keep at the moderate level (0.5) of the two faults that broke it: the IRL paper's skin
+model and the object layer's colours under a lamp that clips a channel, and under sensor noise,
+blur and JPEG (the Fig. 10 run's first stack read right, which failed before).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+import pytest
+
+from testbed.errors import BadInput
+from testbed.perception.faults import (
+    FAULTS,
+    MODERATE,
+    PASS_PERIOD_S,
+    ImageFaults,
+    fault_label,
+    occluder,
+    parse_faults,
+    parse_label,
+)
+
+IMAGE_FAULTS = ("light", "camera", "sensor", "occlusion")
+
+
+@pytest.fixture(scope="module")
+def scene():
+    from testbed.sim.world import World
+    from testbed.tasks.loader import load_task
+
+    with World.build(load_task("cube_stacking"), seed=0) as world:
+        yield world, world.render()
+
+
+def _in_view(seed: int, level: float = MODERATE) -> float:
+    """A moment at which the occluder of `seed` is half-way through its pass (in view)."""
+    return next(float(t) for t in np.arange(0.0, 3 * PASS_PERIOD_S, 0.05)
+                if (o := occluder(t, level, seed)) is not None and 0.4 < o[1] < 0.6)
+
+
+def _faulty(fault: str, level: float, seed: int, frame):
+    if fault == "occlusion":
+        frame = dataclasses.replace(frame, time=_in_view(seed, level))
+    return ImageFaults({fault: level}, seed).overview(frame)
+
+
+def _change(a, b) -> float:
+    return float(np.abs(a.rgb.astype(np.int16) - b.rgb.astype(np.int16)).mean())
+
+
+# ---------------------------------------------------------------------- each fault on a frame
+
+
+@pytest.mark.parametrize("fault", FAULTS)
+def test_level_zero_is_the_identity(scene, fault):
+    _, frame = scene
+    faults = ImageFaults({fault: 0.0}, seed=3)
+    assert not faults.active
+    assert faults.overview(frame) is frame
+    assert faults.close_up(frame.rgb, 0.003) is frame.rgb
+
+
+@pytest.mark.parametrize("fault", IMAGE_FAULTS)
+def test_same_seed_same_pixels_other_seed_other_pixels(scene, fault):
+    _, frame = scene
+    time = _in_view(1)
+    at = dataclasses.replace(frame, time=time)
+    one, again = (ImageFaults({fault: MODERATE}, seed=1).overview(at) for _ in range(2))
+    other = ImageFaults({fault: MODERATE}, seed=2).overview(at)
+    assert np.array_equal(one.rgb, again.rgb) and np.array_equal(one.depth, again.depth)
+    assert not np.array_equal(one.rgb, frame.rgb), "the fault changed nothing"
+    assert not np.array_equal(one.rgb, other.rgb), "another seed drew the same fault"
+
+
+@pytest.mark.parametrize("fault", ("light", "camera", "sensor"))
+def test_a_higher_level_changes_the_frame_more(scene, fault):
+    _, frame = scene
+    changes = [_change(_faulty(fault, level, 5, frame), frame) for level in (0.25, 0.5, 1.0)]
+    assert 0 < changes[0] < changes[1] < changes[2], changes
+
+
+def test_a_higher_occlusion_level_hides_the_props_for_longer(scene):
+    _, frame = scene
+    times = np.arange(0.0, 4 * PASS_PERIOD_S, 0.1)
+    shares = []
+    for level in (0.25, 0.5, 1.0):
+        faults = ImageFaults({"occlusion": level}, seed=4)
+        hidden = [not np.array_equal(faults.overview(dataclasses.replace(frame, time=float(t))).depth, frame.depth)
+                  for t in times]
+        shares.append(np.mean(hidden))
+    assert 0 < shares[0] < shares[1] < shares[2] <= 0.5, shares
+    assert shares[1] == pytest.approx(0.45 * MODERATE, abs=0.06)  # 1.8 s x level in every 4 s
+
+
+def test_light_scales_the_colours_and_leaves_depth_alone(scene):
+    _, frame = scene
+    out = ImageFaults({"light": 1.0}, seed=0).overview(frame)
+    ratio = out.rgb.reshape(-1, 3).mean(axis=0) / frame.rgb.reshape(-1, 3).mean(axis=0)
+    assert np.ptp(ratio) > 0.3, "a warm or cold cast: red and blue gains apart"
+    assert abs(ratio.mean() - 1.0) > 0.15, "brighter or dimmer"
+    assert out.depth is frame.depth and out.segmentation is frame.segmentation
+
+
+def test_camera_knock_shifts_image_depth_and_labels_together(scene):
+    world, frame = scene
+    out = ImageFaults({"camera": 1.0}, seed=0).overview(frame)
+    cube = frame.body_ids["cube_blue"]
+    before = np.argwhere(frame.segmentation == cube).mean(axis=0)
+    after = np.argwhere(out.segmentation == cube).mean(axis=0)
+    mpp = world.camera.parameters()["metres_per_pixel_at_table"]
+    moved = float(np.hypot(*(after - before))) * mpp
+    assert 0.001 < moved < 0.012  # up to 5 mm and a degree about the middle, at level 1
+    assert not np.array_equal(out.depth, frame.depth)
+
+
+def test_sensor_adds_noise_and_blur_to_colour_not_depth(scene):
+    _, frame = scene
+    out = ImageFaults({"sensor": 1.0}, seed=0).overview(frame)
+    assert out.depth is frame.depth
+    table = frame.segmentation == frame.body_ids["table"]
+    flat = table & np.roll(table, 1, 0) & np.roll(table, -1, 0) & np.roll(table, 1, 1) & np.roll(table, -1, 1)
+    assert out.rgb[flat].astype(float).std(axis=0).mean() > frame.rgb[flat].astype(float).std(axis=0).mean() + 3
+    edges = lambda rgb: np.abs(np.diff(rgb.astype(float), axis=1))[~flat[:, 1:]].mean()
+    assert edges(out.rgb) != edges(frame.rgb)
+
+
+def test_occluder_is_in_colour_and_in_depth(scene):
+    _, frame = scene
+    at = dataclasses.replace(frame, time=_in_view(6, 1.0))
+    out = ImageFaults({"occlusion": 1.0}, seed=6).overview(at)
+    over = out.depth < frame.depth - 0.2
+    assert over.mean() > 0.02, "an arm or a hand 30 cm above the table"
+    assert not np.array_equal(out.rgb[over], frame.rgb[over])
+    assert np.array_equal(out.rgb[~over], frame.rgb[~over])
+
+
+def test_frames_are_dropped_and_repeated(scene):
+    _, frame = scene
+    faults = ImageFaults({"frames": 1.0}, seed=0)
+    delivered = []
+    for k in range(300):
+        frame_k = dataclasses.replace(frame, time=k * 0.1, rgb=np.full_like(frame.rgb, k % 250))
+        delivered.append((k, faults.overview(frame_k)))
+    dropped = [k for k, f in delivered if f is None]
+    late = [(k, f) for k, f in delivered if f is not None and f.rgb[0, 0, 0] != k % 250]
+    assert faults.dropped == len(dropped) and faults.late == len(late)
+    assert 0.2 < len(dropped) / 300 < 0.4 and 0.2 < len(late) / 300 < 0.4  # p = 0.3 each at level 1
+    for k, f in late:  # a late frame is the last one delivered again, stamped now
+        last = next(g for j, g in reversed(delivered[:k]) if g is not None)
+        assert f.time == pytest.approx(k * 0.1) and np.array_equal(f.rgb, last.rgb)
+    again = ImageFaults({"frames": 1.0}, seed=0)
+    assert [again.overview(dataclasses.replace(frame, time=k * 0.1)) is None for k in range(300)] == \
+        [f is None for _, f in delivered]
+    half = ImageFaults({"frames": 0.5}, seed=0)
+    assert sum(half.overview(frame) is None for _ in range(300)) < len(dropped)
+
+
+def test_adding_a_fault_leaves_the_others_draws_alone(scene):
+    _, frame = scene
+    alone = ImageFaults({"light": MODERATE}, seed=2).overview(frame)
+    with_frames = ImageFaults({"light": MODERATE, "frames": 1e-9}, seed=2).overview(frame)
+    assert np.array_equal(alone.rgb, with_frames.rgb)
+
+
+# ---------------------------------------------------------------------- the command line's form
+
+
+def test_parse_faults_reads_one_or_several():
+    assert parse_faults("light=0.5") == {"light": 0.5}
+    assert parse_faults(["light=0.5,sensor=0.2", "frames=1"]) == {"light": 0.5, "sensor": 0.2, "frames": 1.0}
+    assert parse_faults(None) == {} and parse_faults("") == {}
+    assert fault_label({"sensor": 0.2, "light": 0.5}) == "light=0.5+sensor=0.2"
+    assert parse_label("light=0.5+sensor=0.2") == {"light": 0.5, "sensor": 0.2}
+
+
+@pytest.mark.parametrize("spec", ["fog=0.5", "light=1.5", "light=-0.1", "light", "light=abc", "light=nan"])
+def test_parse_faults_refuses_naming_the_option(spec):
+    with pytest.raises(BadInput) as err:
+        parse_faults(spec)
+    assert "--fault" in str(err.value)
+
+
+def test_unknown_fault_in_code_is_refused():
+    with pytest.raises(ValueError, match="fog"):
+        ImageFaults({"fog": 0.5})
+
+
+# ---------------------------------------------------------------------- perception under faults
+
+
+@pytest.fixture(scope="module")
+def reader():
+    from testbed.perception.pipeline import GestureReader
+
+    return GestureReader.from_weights()
+
+
+def _hands(frame) -> np.ndarray:
+    return np.isin(frame.segmentation, [u for n, u in frame.body_ids.items() if n.startswith("hand_")])
+
+
+def test_skin_model_follows_a_lamp_that_clips_skin(scene, reader):
+    """A warm, brighter lamp (seed 0 at 0.5: red x 1.44) saturates the skin's red: the skin
+    capped at 255 x gain is still skin (skin.SkinModel.sure)."""
+    from testbed.perception.skin import iou
+
+    world, frame = scene
+    mpp = world.camera.parameters()["metres_per_pixel_at_table"]
+    faults = ImageFaults({"light": MODERATE}, seed=0)
+    assert faults._light[0] > 1.4  # the warm, brighter lamp
+    out = faults.overview(frame)
+    assert (out.rgb[_hands(frame)][:, 0] == 255).mean() > 0.3, "the lamp clips the skin's red"
+    assert iou(reader.skin.segment(out.rgb, mpp).raw, _hands(frame)) > 0.85
+
+
+def test_skin_model_holds_under_sensor_noise_blur_and_jpeg(scene, reader):
+    """JPEG's coarse chroma leaves a third of the hands just outside the model: joined to sure
+    skin (hysteresis), they are kept, and what else joins is the blurred rim of the hand."""
+    import cv2
+
+    world, frame = scene
+    mpp = world.camera.parameters()["metres_per_pixel_at_table"]
+    truth = _hands(frame)
+    rim = cv2.dilate(truth.astype(np.uint8), np.ones((9, 9), np.uint8)).astype(bool)
+    for seed in range(3):
+        raw = reader.skin.segment(ImageFaults({"sensor": MODERATE}, seed=seed).overview(frame).rgb, mpp).raw
+        assert (raw & truth).sum() / truth.sum() > 0.9, seed
+        assert (raw & ~rim).sum() < 0.02 * truth.sum(), seed  # within 4 px of a hand, but for a few
+
+
+@pytest.mark.parametrize("fault", ["light", "sensor"])
+def test_fig10_first_stack_is_read_under_moderate_faults(fault):
+    """Fig. 10 (a): the human puts the blue cube down; at light or sensor 0.5 (seeded as
+    `testbed scenario run fig10.yaml --fault light=0.5` seeds them) the object layer reads the
+    stack as blue, the cubes each where they are."""
+    from testbed.app.headless import Headless
+    from testbed.app.perception_agent import PerceptionAgent
+    from testbed.tasks.scenario import load_scenario
+
+    scenario = load_scenario("tasks/cube_stacking/scenarios/fig10.yaml")
+    agent = PerceptionAgent(faults=ImageFaults({fault: MODERATE}, scenario.seed))
+    with Headless(scenario.task, scenario.seed, [agent]) as run:
+        run.advance(0.6)
+        seen_at_start = dict(agent.latest.objects.sightings)
+        run.perform("place blue", settle=0.6)
+        objects = agent.latest.objects
+        assert set(seen_at_start) == {"cube_blue", "cube_green", "cube_red"}
+        assert objects.stack == ("cube_blue",)
+        assert objects.areas["cube_blue"] == "inside" and objects.held is None
+        assert set(objects.sightings) == {"cube_blue", "cube_green", "cube_red"}
