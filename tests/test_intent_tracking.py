@@ -282,3 +282,20 @@ def test_a_rest_survives_a_few_misread_frames_and_a_moving_hand_is_no_rest():
         moving.feed(coffee_reading(3, t, hand=(110.0 + (0 if k % 4 == 3 else 8 * k), 190.0)))
         t += 0.1
     assert moving.steps == [place]
+
+
+def test_a_moving_hand_with_repeated_frames_is_no_rest():
+    """A camera that delivers one frame in three twice (late frames) makes a moving hand look
+    still for a frame each time; the hand is going somewhere, so it is no rest and no stop."""
+    task = COFFEE
+    tracker = StateTracker(coffee_encoder())
+    t, x = 0.0, 150.0
+    for k in range(5):
+        tracker.feed(coffee_reading(2, t, hand=(x, 190.0)))
+        t, x = t + 0.1, x - 10
+    for k in range(40):  # 4 s moving 3 px a frame, every third frame the previous one again
+        if k % 3 != 2:
+            x -= 3.0
+        tracker.feed(coffee_reading(3, t, hand=(x, 190.0)))
+        t += 0.1
+    assert tracker.steps == [Step(1, task.action_index("place cup"), 2)]

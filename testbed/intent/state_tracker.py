@@ -26,7 +26,9 @@ next_state) steps the model learns from and the suggestion is checked against:
   marks it too (`close_trial`), if it was not seen already. A rest survives up to
   `MISREAD_FRAMES` frames in a row that do not show it (a hand read as holding something, a
   state change read for a frame): the rest's time counts on, and the stop is taken on a frame
-  that shows the rest. While the robot arm is at work
+  that shows the rest, within `REST_RADIUS_PX` of where the rest is (a late frame, the last one
+  delivered again, is still for a frame, even while the hand moves on); a dropped frame
+  allows the hand twice the move of one frame. While the robot arm is at work
   (`arm_busy`: the arm knows what it is doing) a resting hand is a human waiting for the
   team, not a stop; and after a step of the arm's (`arm_stepped`) the human has to work
   again before a rest is a stop, as at the start.
@@ -62,7 +64,12 @@ STOP_SECONDS = 1.2
 """How long the open, empty hand must rest for a stop."""
 
 STILL_PX = 1.5
-"""The most the hand may move between two frames (overhead pixels) and count as still."""
+"""The most the hand may move between two frames (overhead pixels, per camera period) and
+count as still."""
+
+REST_RADIUS_PX = 4.0
+"""... and the most it may be from where the rest is (the mean of the rest's frames): a frame
+the camera delivered twice looks still, wherever the hand is going."""
 
 
 @dataclass
@@ -88,6 +95,10 @@ class StateTracker:
     _hand: tuple[float, float] | None = None
     _still_since: float | None = None
     _unrested: int = 0  # frames in a row since the last one that showed the rest
+    _rest_at: tuple[float, float] = (0.0, 0.0)  # where the rest is: the mean of its frames' hands
+    _rested: int = 0  # frames of the rest so far
+    _hand_time: float | None = None  # when the hand last seen was seen
+    _period: float | None = None  # the camera's period: the shortest gap between two frames with a hand
     _worked: bool = False  # a step or a state change since the start or the last stop
 
     def __post_init__(self) -> None:
@@ -214,21 +225,31 @@ class StateTracker:
 
 
     def _watch_stop(self, reading: SceneReading, arm_busy: bool = False) -> list[Step]:
-        hand, previous = reading.hand, self._hand
+        hand, previous, then = reading.hand, self._hand, self._hand_time
         if hand is not None:  # stillness is against the hand last seen (a frame without it is a misread)
-            self._hand = hand
+            if then is not None and reading.time > then:
+                self._period = min(self._period or math.inf, reading.time - then)
+            self._hand, self._hand_time = hand, reading.time
         free = reading.held is None and reading.gesture == "Empty" and hand is not None
         if arm_busy:
             self._still_since = None
             return []
-        if not (free and previous is not None and math.dist(hand, previous) <= STILL_PX):
+        # STILL_PX per camera period (the shortest gap between frames: a dropped frame doubles it)
+        frames = max(1.0, (reading.time - then) / self._period) if then is not None and self._period else 1.0
+        still = free and previous is not None and math.dist(hand, previous) <= STILL_PX * frames
+        if still and self._still_since is not None and math.dist(hand, self._rest_at) > REST_RADIUS_PX:
+            still = False  # still for a frame, but away from where the rest is (a frame delivered twice)
+        if not still:
             self._unrested += 1
             if self._unrested > MISREAD_FRAMES:
                 self._still_since = None
             return []
         self._unrested = 0
         if self._still_since is None:
-            self._still_since = reading.time
+            self._still_since, self._rest_at, self._rested = reading.time, hand, 1
+        else:  # where the rest is: the mean of its frames' hands
+            self._rested += 1
+            self._rest_at = tuple(a + (h - a) / self._rested for a, h in zip(self._rest_at, hand))
         task = self.task
         if (not self._worked or self.state is None or self.pending
                 or reading.time - self._still_since < STOP_SECONDS - 1e-9
