@@ -8,6 +8,13 @@ samples are transitive: the fingers part-way between two gestures that follow ea
 the tasks, labelled with the closer one (the paper: "assigned to the gesture type in the
 closest preceding or successive frame").
 
+Domain randomisation: half the samples (LOOK_SHARE) are seen through a randomised camera
+(`CameraLook`: an exposure and a colour cast applied before the 8-bit clip, read noise, lens
+blur and JPEG compression, drawn per sample from ranges of their own, not from
+perception/faults.py's), so the networks learn the ragged, holed hand masks a worse camera
+gives; the other half through the clean camera the scene renders. The bench scores the
+networks on clean frames and under the fault module's faults (tools/bench/bench_perception.py).
+
 The frame then goes through the perception pipeline exactly as at run time: skin in the
 overhead frame, the working hand found, its close-up read out of the high-resolution sensor,
 skin again, pose calibration, the 50 x 50 crop. The grips (how each prop sits in the hand)
@@ -18,6 +25,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+import cv2
 import numpy as np
 import pybullet as p
 
@@ -39,7 +47,14 @@ TRANSITIONS = (("Empty", "Hold"), ("Hold", "Grip"), ("Grip", "Empty"), ("Empty",
                ("GripTrans", "Empty"), ("Empty", "Spoon"), ("Spoon", "Empty"))
 SENSOR = 512  # the overhead sensor's side in pixels for close-ups (see tools/bench/bench_perception.py)
 TRANSITIVE_SHARE = 0.25
+REACH_Y = (-0.42, 0.15)  # where the hand is across the table (metres): from its rest at the edge (-0.4) in
 NOISE_SIGMA = 2.5  # camera noise, grey levels
+LOOK_SHARE = 0.5  # samples seen through a randomised camera (CameraLook)
+EXPOSURE = (0.75, 1.35)  # the randomised camera: exposure gain
+CAST = (0.87, 1.15)  # ... each channel's gain besides
+LOOK_NOISE = (0.0, 9.0)  # ... read noise s.d., grey levels
+LOOK_BLUR = (0.0, 1.1)  # ... lens blur s.d., pixels
+LOOK_QUALITY = (30, 96)  # ... JPEG quality
 
 
 @dataclass(frozen=True)
@@ -48,6 +63,38 @@ class Sample:
     label: int
     gesture: str
     transitive: bool
+
+
+@dataclass(frozen=True)
+class CameraLook:
+    """A randomised camera for one training sample (the module doc): per-channel gains applied
+    before the 8-bit clip (exposure times cast), then blur, read noise and JPEG, each of the
+    last three present or not."""
+
+    gains: tuple[float, float, float]
+    blur: float  # s.d., pixels (0: none)
+    noise: float  # s.d., grey levels (0: none)
+    quality: int  # JPEG quality (0: not compressed)
+
+    @classmethod
+    def draw(cls, rng: np.random.Generator) -> CameraLook:
+        exposure = rng.uniform(*EXPOSURE)
+        gains = tuple(float(exposure * g) for g in rng.uniform(*CAST, 3))
+        on = rng.random(3) < 0.6
+        return cls(gains, float(rng.uniform(*LOOK_BLUR)) * on[0], float(rng.uniform(*LOOK_NOISE)) * on[1],
+                   int(rng.integers(LOOK_QUALITY[0], LOOK_QUALITY[1] + 1)) * int(on[2]))
+
+    def apply(self, rgb: np.ndarray, rng: np.random.Generator | None) -> np.ndarray:
+        out = np.clip(rgb.astype(np.float32) * np.asarray(self.gains, np.float32), 0, 255)
+        if self.blur > 0.05:
+            out = cv2.GaussianBlur(out, (0, 0), self.blur)
+        if self.noise > 0 and rng is not None:
+            out = out + rng.normal(0.0, self.noise, out.shape).astype(np.float32)
+        out = np.clip(out, 0, 255).astype(np.uint8)
+        if self.quality:
+            ok, data = cv2.imencode(".jpg", out[:, :, ::-1], [cv2.IMWRITE_JPEG_QUALITY, self.quality])
+            out = cv2.imdecode(data, cv2.IMREAD_COLOR)[:, :, ::-1].copy()
+        return out
 
 
 def random_light(rng: np.random.Generator) -> Light:
@@ -95,7 +142,7 @@ class GestureFrames:
 
     def _pose(self, gesture: str, rng: np.random.Generator) -> np.ndarray:
         table = self.world.task.table.height
-        x, y = rng.uniform(-0.45, 0.35), rng.uniform(-0.32, 0.15)
+        x, y = rng.uniform(-0.45, 0.35), rng.uniform(*REACH_Y)
         z = table + rng.uniform(0.10, 0.24) + (0.10 if HOLDS[gesture] else 0.0)
         yaw = YAW_FORWARD + rng.uniform(-0.6, 0.6)
         pitch, roll = rng.uniform(-0.15, 0.15), rng.uniform(-0.2, 0.2)
@@ -137,25 +184,31 @@ class GestureFrames:
         holding = HOLDS[gesture]
         self._place(self._pose(gesture, rng), fingers, holding)
         self.world.camera.light = random_light(rng)
-        self._staged = (gesture, transitive)
+        look = CameraLook.draw(rng)
+        self._staged = (gesture, transitive, look if rng.random() < LOOK_SHARE else None)
 
-    def read(self, rng: np.random.Generator | None, faults=None, time: float | None = None) -> Sample:
-        """The staged sample through the pipeline (`crop_from_scene`)."""
-        gesture, transitive = self._staged
-        crop = self.crop_from_scene(rng, faults, time)
+    def read(self, rng: np.random.Generator | None, faults=None, time: float | None = None,
+             randomised: bool = True) -> Sample:
+        """The staged sample through the pipeline (`crop_from_scene`); `randomised`: through
+        its randomised camera, if it drew one (False: the clean camera, for scoring)."""
+        gesture, transitive, look = self._staged
+        crop = self.crop_from_scene(rng, faults, time, look if randomised else None)
         return Sample(crop, GESTURES.index(gesture), gesture, transitive)
 
     def crop_from_scene(self, rng: np.random.Generator | None = None, faults=None,
-                        time: float | None = None) -> np.ndarray | None:
+                        time: float | None = None, look: CameraLook | None = None) -> np.ndarray | None:
         """The run-time pipeline on the scene as it is: overview, hand, close-up, crop.
-        `faults` (`ImageFaults`), if given, acts on the overview and the close-up after the
-        camera's own noise, as `PerceptionAgent.on_frame` applies them (a dropped frame: no
-        crop); `time`: the frame's time for them (an occluder passes by the clock)."""
+        `look`: a randomised camera (training); `faults` (`ImageFaults`), if given, acts on the
+        overview and the close-up after the camera's own noise, as `PerceptionAgent.on_frame`
+        applies them (a dropped frame: no crop); `time`: the frame's time for them (an
+        occluder passes by the clock)."""
         world = self.world
         overview = world.render()
         if time is not None:
             overview = replace(overview, time=time)
         seen = _noisy(overview.rgb, rng)
+        if look is not None:
+            seen = look.apply(seen, rng)
         if faults is not None:
             faulty = faults.overview(replace(overview, rgb=seen))
             if faulty is None:
@@ -170,6 +223,8 @@ class GestureFrames:
         close = world.camera.render_window(world.time, centre, size, (self.sensor, self.sensor))
         middle = (close.rgb.shape[1] / 2, close.rgb.shape[0] / 2)
         close_rgb = _noisy(close.rgb, rng)
+        if look is not None:
+            close_rgb = look.apply(close_rgb, rng)
         if faults is not None:
             close_rgb = faults.close_up(close_rgb, self.window_mpp)
         near = working_hand(self.skin.segment(close_rgb, self.window_mpp, gains), self.window_mpp, middle,

@@ -192,7 +192,7 @@ def gestures_under_faults(n: int, conditions, seed: int = GESTURE_SEED, weights=
             for c in conditions:
                 levels = _condition(*c)
                 faults = ImageFaults(levels, seed * 100_003 + k) if levels else None
-                sample = frames.read(np.random.default_rng([seed, k, 1]), faults, moment)
+                sample = frames.read(np.random.default_rng([seed, k, 1]), faults, moment, randomised=False)
                 if sample.crop is None:
                     tally[c]["missing"] += 1
                     continue
