@@ -3,7 +3,8 @@
 Each sample puts the simulated right hand somewhere over the table in one of the five
 gestures (with finger jitter), holding the prop that goes with it (IRL paper, Table 1: the
 cup for Hold and Grip, the pot for GripTrans, the spoon for Spoon, nothing for Empty), at a
-random place, heading and tilt, under a random light, with camera noise. A quarter of the
+random place (from its rest at the table's edge, where the runs keep it between actions, to
+far in), heading and tilt, under a random light, with camera noise. A quarter of the
 samples are transitive: the fingers part-way between two gestures that follow each other in
 the tasks, labelled with the closer one (the paper: "assigned to the gesture type in the
 closest preceding or successive frame").
@@ -47,7 +48,7 @@ TRANSITIONS = (("Empty", "Hold"), ("Hold", "Grip"), ("Grip", "Empty"), ("Empty",
                ("GripTrans", "Empty"), ("Empty", "Spoon"), ("Spoon", "Empty"))
 SENSOR = 512  # the overhead sensor's side in pixels for close-ups (see tools/bench/bench_perception.py)
 TRANSITIVE_SHARE = 0.25
-REACH_Y = (-0.42, 0.15)  # where the hand is across the table (metres): from its rest at the edge (-0.4) in
+REACH_Y = (-0.42, 0.15)  # across the table (metres): from the hand's rest at its edge (-0.4) to far in
 NOISE_SIGMA = 2.5  # camera noise, grey levels
 LOOK_SHARE = 0.5  # samples seen through a randomised camera (CameraLook)
 EXPOSURE = (0.75, 1.35)  # the randomised camera: exposure gain
@@ -92,7 +93,7 @@ class CameraLook:
             out = out + rng.normal(0.0, self.noise, out.shape).astype(np.float32)
         out = np.clip(out, 0, 255).astype(np.uint8)
         if self.quality:
-            ok, data = cv2.imencode(".jpg", out[:, :, ::-1], [cv2.IMWRITE_JPEG_QUALITY, self.quality])
+            _, data = cv2.imencode(".jpg", out[:, :, ::-1], [cv2.IMWRITE_JPEG_QUALITY, self.quality])
             out = cv2.imdecode(data, cv2.IMREAD_COLOR)[:, :, ::-1].copy()
         return out
 
