@@ -62,6 +62,7 @@ HUE_TOLERANCE = np.radians(20.0)  # ... within this angle of the learnt directio
 SATURATION = (0.45, 1.4)  # ... and this share of the learnt distance from grey
 LUMA_SCALE = 2.0  # ... with its luma tolerance this much wider
 CONTENT_TOLERANCE = 18.0  # a content's disc is within this of the colour it was shown (max over Y, Cr, Cb)
+CONTENT_MAJORITY = 2 / 3  # ... and a new content needs this share of the disc's votes
 
 
 def _ycc(rgb: np.ndarray) -> np.ndarray:
@@ -476,7 +477,9 @@ class ObjectLayer:
         the mouth is hidden. A pot tilted over a cup can hide all but a sliver of it, too little
         to find the cup by: a container nobody holds has not moved, so the sliver is read where
         it was last seen whole. The colours it was shown are judged as this frame's light shows
-        them (`followed`)."""
+        them (`followed`); only the disc's core is read (pixels with nothing higher next to them:
+        blur mixes a pot's or a spoon's edge into the content beside it), and a content is
+        believed where it has CONTENT_MAJORITY of the votes (a split disc keeps the last reading)."""
         seen = sightings.get(name)
         if seen is not None and not seen.lifted and not seen.partial:
             self._resting[name] = seen
@@ -495,7 +498,8 @@ class ObjectLayer:
         c0, c1 = max(0, int(col - radius)), min(ycc.shape[1], int(col + radius) + 2)
         rows, cols = np.mgrid[r0:r1, c0:c1]
         disc = (rows - row) ** 2 + (cols - col) ** 2 <= radius ** 2
-        disc &= np.abs(heights[r0:r1, c0:c1] - surface) < 0.012
+        level = (np.abs(heights[r0:r1, c0:c1] - surface) < 0.012).astype(np.uint8)
+        disc &= cv2.erode(level, np.ones((3, 3), np.uint8)).astype(bool)  # the core: no neighbour above it
         shown = self.model.contents[name]
         names = list(shown)
         prototypes = followed(np.array([shown[n] for n in names], np.float32), gains)
@@ -508,4 +512,6 @@ class ObjectLayer:
         if ok.sum() < SEEN_MIN_PIXELS:
             return  # hidden (a spout, a spoon or a hand over it): keep the last reading
         votes = np.bincount(nearest[ok], minlength=len(names))
+        if votes.max() < CONTENT_MAJORITY * ok.sum():
+            return  # split between two contents: a blurred edge, not a new content
         self.contents[name] = names[int(votes.argmax())]
