@@ -37,6 +37,7 @@ import cv2
 import numpy as np
 
 from testbed.errors import BadInput, Problem
+from testbed.perception.images import apply_gains
 
 FAULTS = ("light", "camera", "sensor", "occlusion", "frames")
 """The kinds of fault, in the order they are applied to a frame."""
@@ -160,15 +161,14 @@ class ImageFaults:
         rgb, depth, seg = frame.rgb, frame.depth, frame.segmentation
         if "light" in self.levels:
             rgb = apply_gains(rgb, self._light)
+        mpp = metres_per_pixel(frame) if "camera" in self.levels or "occlusion" in self.levels else None
         if "camera" in self.levels:
             level, rng = self.levels["camera"], self._rngs["camera"]
             self._shake = (rng.normal(0, SHAKE_METRES * level), rng.normal(0, SHAKE_METRES * level),
                            rng.normal(0, SHAKE_DEGREES * level))
-            mpp = metres_per_pixel(frame)
             rgb, depth, seg = warp(self._pose(), mpp, rgb, depth, seg)
         if "occlusion" in self.levels:
-            rgb, depth = occlude(rgb, depth, frame.time, self.levels["occlusion"], self.seed,
-                                 metres_per_pixel(frame))
+            rgb, depth = occlude(rgb, depth, frame.time, self.levels["occlusion"], self.seed, mpp)
         if "sensor" in self.levels:
             rgb = degrade(rgb, self.levels["sensor"], self._rngs["sensor"])
         out = dataclasses.replace(frame, rgb=rgb, depth=depth, segmentation=seg)
@@ -204,10 +204,6 @@ def light_gains(level: float, rng: np.random.Generator) -> np.ndarray:
     intensity = 1.0 + INTENSITY_SPAN * level * rng.choice((-1.0, 1.0))
     cast = CAST_SPAN * level * rng.choice((-1.0, 1.0))  # + warm, - cold
     return intensity * np.array([1.0 + cast, 1.0, 1.0 - cast])
-
-
-def apply_gains(rgb: np.ndarray, gains: np.ndarray) -> np.ndarray:
-    return np.clip(rgb.astype(np.float32) * gains.astype(np.float32), 0, 255).astype(np.uint8)
 
 
 def metres_per_pixel(frame) -> float:
