@@ -254,3 +254,42 @@ def test_fig10_first_stack_is_read_under_moderate_faults(fault):
         assert objects.stack == ("cube_blue",)
         assert objects.areas["cube_blue"] == "inside" and objects.held is None
         assert set(objects.sightings) == {"cube_blue", "cube_green", "cube_red"}
+
+
+def _scene_with(task_dir: str, seed: int, faults: dict):
+    from testbed.app.headless import Headless
+    from testbed.app.perception_agent import PerceptionAgent
+    from testbed.tasks.loader import load_task
+
+    agent = PerceptionAgent(faults=ImageFaults(faults, seed))
+    return agent, Headless(load_task(task_dir), seed, [agent])
+
+
+def test_the_prop_at_the_fingers_is_taken_not_the_one_under_the_wrist_under_a_poor_sensor():
+    """milk_tea, seed 0 at sensor 0.5 (as `testbed sweep --seeds 0 --fault sensor=0.5` seeds
+    it): the hand closes on the jug with GripTrans, which the teapot shares. Blur leaves a
+    gap of mixed pixels between hand and jug (a grip reaches TOUCH_REACH), and the wrist lies
+    over the teapot (only the fingers and palm take, GRIP_LENGTH): the jug is in the hand."""
+    agent, scene = _scene_with("tasks/milk_tea", 0, {"sensor": MODERATE})
+    with scene as run:
+        run.advance(0.6)
+        run.perform("grasp jug", settle=0.6)
+        assert agent.latest.objects.held == "jug"
+
+
+def test_a_sliver_of_the_plate_under_the_bowl_does_not_move_it():
+    """table_setting, seed 1 at sensor 0.5: with the bowl on the plate, only a sliver of the
+    plate's rim is read under blur and JPEG, off to one side; the plate stays where it was
+    seen whole (at the setting), so the bowl is still on it and the cup's grasp is a step."""
+    agent, scene = _scene_with("tasks/table_setting", 1, {"sensor": MODERATE})
+    with scene as run:
+        run.advance(0.6)
+        for action in ("grasp plate", "set plate", "grasp bowl", "set bowl", "grasp cup"):
+            run.perform(action, settle=0.6)
+        objects = agent.latest.objects
+        task = run.world.task
+        setting = np.array(task.places["setting"][:2])
+        assert objects.held == "cup"
+        # at the setting as the model reads it: within an area feature's radius (FeatureSpec's
+        # default, 6 cm, which table_setting keeps); the sliver's middle was 6.7 cm off
+        assert np.hypot(*(np.array(objects.positions["plate"][:2]) - setting)) < 0.06

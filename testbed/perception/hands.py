@@ -19,6 +19,8 @@ from testbed.perception.skin import SkinMask
 
 #: The close-up's side at the table, metres: a hand and the start of its forearm.
 WINDOW_M = 0.36
+#: The fingers and the palm, metres from the fingertips: what closes on a prop (not the wrist).
+GRIP_LENGTH = 0.12
 #: A hand-sized skin blob must be at least this long (a hand is 0.19 m): not a round patch.
 MIN_SPAN_M = 0.12
 
@@ -53,11 +55,12 @@ def working_hand(skin: SkinMask, metres_per_pixel: float, near: tuple[float, flo
     return HandFix(pose, (float(centre[0]), float(centre[1])), component)
 
 
-def hand_part(fix: HandFix, metres_per_pixel: float) -> np.ndarray:
-    """The hand without its forearm: the blob's pixels within a hand length of the fingertips."""
+def hand_part(fix: HandFix, metres_per_pixel: float, length: float = HAND_LENGTH) -> np.ndarray:
+    """The hand without its forearm: the blob's pixels within a hand length of the fingertips
+    (`length`: less of it, `GRIP_LENGTH` for the fingers and palm alone)."""
     ys, xs = np.nonzero(fix.mask)
     along = (fix.pose.tip[0] - xs) * fix.pose.axis[0] + (fix.pose.tip[1] - ys) * fix.pose.axis[1]
-    keep = along <= HAND_LENGTH / metres_per_pixel
+    keep = along <= length / metres_per_pixel
     out = np.zeros_like(fix.mask)
     out[ys[keep], xs[keep]] = True
     return out

@@ -53,6 +53,7 @@ HIGHEST = 0.35  # nothing the human carries is this much higher than it stands
 TOLERANCE_FLOOR = (16.0, 7.0, 7.0)  # Y, Cr, Cb
 TOLERANCE_CAP = (40.0, 18.0, 18.0)
 GRASP_REACH = 0.12  # a closing hand takes a prop whose middle is this close to the hand's
+TOUCH_REACH = 0.025  # a prop's pixels this close to the fingers and palm touch it (blur leaves a gap of mixed pixels)
 HINTED_REACH = 0.2  # ... or this close, if the gesture is the one for that prop (a spoon is long)
 RETRY_FRAMES = 4  # a hand that closed on nothing keeps looking this many frames (see _update_held)
 SEEN_MIN_PIXELS = 4
@@ -266,25 +267,29 @@ class ObjectLayer:
 
     def update(self, rgb, depth, intrinsics, skin: np.ndarray | None = None,
                hand_closed: bool | None = None, hand: np.ndarray | None = None,
-               gesture: str | None = None) -> ObjectState:
+               gesture: str | None = None, grip: np.ndarray | None = None) -> ObjectState:
         """One frame. `skin`: the hand and forearm's mask (from the skin model), which hides
-        what is under it; `hand`: the hand alone (what can hold things); `hand_closed`: whether
+        what is under it; `hand`: the hand alone (what can hold things); `grip`: its fingers
+        and palm, what a prop must touch to be taken (default: `hand`); `hand_closed`: whether
         the gesture is a grasp (anything but Empty), None when no gesture was read."""
         rgb = check_rgb(rgb, "overhead frame")
         gains = grey_world_gains(rgb)
         ycc = _ycc(apply_gains(rgb, gains))
         heights = _heights(depth, intrinsics, self.geometry.table_height)
         near_hand = None
-        grasping = hand if hand is not None else skin
+        grasping = grip if grip is not None else hand if hand is not None else skin
         if grasping is not None and grasping.any():
-            reach = max(3, int(round(0.015 / _mpp(intrinsics, self.geometry.table_height))))
-            near_hand = cv2.dilate(grasping.astype(np.uint8), np.ones((reach, reach), np.uint8)).astype(bool)
+            reach = max(1, int(round(TOUCH_REACH / _mpp(intrinsics, self.geometry.table_height))))
+            disc = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * reach + 1, 2 * reach + 1))
+            near_hand = cv2.dilate(grasping.astype(np.uint8), disc).astype(bool)
         sightings = {}
         owner = self._assign(ycc, heights, intrinsics, skin, gains)
         for index, (name, look) in enumerate(self.model.props.items()):
             seen = self._find(look, owner == index, heights, depth, intrinsics, near_hand)
             if seen is not None:
                 sightings[name] = seen
+                if seen.partial and name != self.held and self._within(name, seen.position, look):
+                    continue  # a sliver's middle is not the prop's: one not moved stays where it was
                 self.positions[name] = seen.position
                 self.areas[name] = "held" if seen.lifted else seen.area
         hand_point = None
@@ -413,6 +418,15 @@ class ObjectLayer:
         partial = pixels < 0.4 * look.area_m2 / mpp ** 2
         return Sighting(look.name, tuple(float(v) for v in point), top, pixels,
                         self.geometry.area_of(point[0], point[1]), lifted and not partial, touching, partial)
+
+    def _within(self, name: str, point, look: Appearance) -> bool:
+        """Whether `point` lies within the prop's own radius of where it was last seen whole or
+        put down (a partial sighting there is the prop unmoved, partly hidden by what stands on
+        it or passes over it; one further off has moved, carried by the arm, say)."""
+        known = self.positions.get(name)
+        if known is None:
+            return False
+        return float(np.hypot(point[0] - known[0], point[1] - known[1])) < np.sqrt(look.area_m2 / np.pi)
 
     def _highest(self, look: Appearance) -> float:
         """How high the prop's pixels may be: anywhere a hand takes it if it is the one held;

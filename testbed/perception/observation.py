@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from testbed.perception.hands import hand_part
+from testbed.perception.hands import GRIP_LENGTH, hand_part
 from testbed.perception.objects import ObjectLayer, ObjectState
 from testbed.perception.pipeline import GestureReader, GestureReading, HandLocation
 
@@ -56,11 +56,12 @@ class Perception:
             closed = reading.gesture != "Empty"
         if location is not None:
             skin = location.fix.mask
-            hand = hand_part(location.fix, self.reader.distance / overview.intrinsics.focal_px)
+            mpp = self.reader.distance / overview.intrinsics.focal_px
+            hand, grip = hand_part(location.fix, mpp), hand_part(location.fix, mpp, GRIP_LENGTH)
         else:
-            skin = hand = np.zeros(overview.rgb.shape[:2], bool)
+            skin = hand = grip = np.zeros(overview.rgb.shape[:2], bool)
         state = self.objects.update(overview.rgb, overview.depth, overview.intrinsics, skin, closed, hand,
-                                    reading.gesture if reading is not None else None)
+                                    reading.gesture if reading is not None else None, grip)
         return Observation(overview.time, reading.gesture if reading else None,
                            reading.confidence if reading else 0.0,
                            reading.baseline_gesture if reading else None,
