@@ -58,12 +58,20 @@ def working_hand(skin: SkinMask, metres_per_pixel: float, near: tuple[float, flo
 def hand_part(fix: HandFix, metres_per_pixel: float, length: float = HAND_LENGTH) -> np.ndarray:
     """The hand without its forearm: the blob's pixels within a hand length of the fingertips
     (`length`: less of it, `GRIP_LENGTH` for the fingers and palm alone)."""
+    return hand_parts(fix, metres_per_pixel, (length,))[0]
+
+
+def hand_parts(fix: HandFix, metres_per_pixel: float, lengths: tuple[float, ...]) -> tuple[np.ndarray, ...]:
+    """`hand_part` at each of `lengths`, the blob's pixels measured along the hand once."""
     ys, xs = np.nonzero(fix.mask)
     along = (fix.pose.tip[0] - xs) * fix.pose.axis[0] + (fix.pose.tip[1] - ys) * fix.pose.axis[1]
-    keep = along <= length / metres_per_pixel
-    out = np.zeros_like(fix.mask)
-    out[ys[keep], xs[keep]] = True
-    return out
+    parts = []
+    for length in lengths:
+        keep = along <= length / metres_per_pixel
+        out = np.zeros_like(fix.mask)
+        out[ys[keep], xs[keep]] = True
+        parts.append(out)
+    return tuple(parts)
 
 
 def table_region(intrinsics, table_height: float, half_size: tuple[float, float]) -> np.ndarray:

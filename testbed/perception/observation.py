@@ -11,7 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from testbed.perception.hands import GRIP_LENGTH, hand_part
+from testbed.perception.calibration import HAND_LENGTH
+from testbed.perception.hands import GRIP_LENGTH, hand_parts
 from testbed.perception.objects import ObjectLayer, ObjectState
 from testbed.perception.pipeline import GestureReader, GestureReading, HandLocation
 
@@ -57,7 +58,7 @@ class Perception:
         if location is not None:
             skin = location.fix.mask
             mpp = self.reader.distance / overview.intrinsics.focal_px
-            hand, grip = hand_part(location.fix, mpp), hand_part(location.fix, mpp, GRIP_LENGTH)
+            hand, grip = hand_parts(location.fix, mpp, (HAND_LENGTH, GRIP_LENGTH))
         else:
             skin = hand = grip = np.zeros(overview.rgb.shape[:2], bool)
         state = self.objects.update(overview.rgb, overview.depth, overview.intrinsics, skin, closed, hand,
