@@ -68,3 +68,32 @@ def test_bad_weights_and_crops_are_clear_errors(tmp_path):
         gesture_cnn.load(tmp_path / "w.pt")
     with pytest.raises(BadInput, match="50 x 50"):
         gesture_cnn.to_batch(np.zeros((3, 40, 40)))
+
+
+def test_the_committed_modified_cnn_reads_hands_under_light_and_a_poor_sensor():
+    """Issue 23: the modified CNN holds at the moderate level (0.5) of the light and sensor
+    faults. 60 rendered hands (gesture seed 7, as `tools/bench/bench_perception.py` draws them,
+    seen by the clean camera, then each fault's lamp or noise, blur and JPEG drawn per hand):
+    the committed weights read at least 90 % of them under each. The weights from before the
+    randomised camera (`00e139d^`) read 95 % under light and 87 % under sensor here; the full
+    figure, over 500 hands, is the bench's."""
+    from testbed.perception.faults import MODERATE, ImageFaults
+    from testbed.training.gesture_data import GestureFrames
+
+    torch.set_num_threads(1)
+    models, skin, _ = load_models(WEIGHTS)
+    frames, seed, n = GestureFrames(skin=skin), 7, 60
+    rng, right = np.random.default_rng(seed), {"light": 0, "sensor": 0}
+    try:
+        for k in range(n):
+            frames.stage(rng)
+            for fault in right:
+                sample = frames.read(np.random.default_rng([seed, k, 1]), ImageFaults({fault: MODERATE}, seed * 100_003 + k),
+                                     0.0, randomised=False)
+                if sample.crop is not None:
+                    right[fault] += int(predict(models["modified"], np.asarray(sample.crop, np.float32)[None])[0][0]
+                                        == sample.label)
+    finally:
+        frames.close()
+    shares = {f: r / n for f, r in right.items()}
+    assert min(shares.values()) >= 0.9, shares

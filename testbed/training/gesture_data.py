@@ -12,9 +12,10 @@ closest preceding or successive frame").
 Domain randomisation: half the samples (LOOK_SHARE) are seen through a randomised camera
 (`CameraLook`: an exposure and a colour cast applied before the 8-bit clip, read noise, lens
 blur and JPEG compression, drawn per sample from ranges of their own, not from
-perception/faults.py's), so the networks learn the ragged, holed hand masks a worse camera
-gives; the other half through the clean camera the scene renders. The bench scores the
-networks on clean frames and under the fault module's faults (tools/bench/bench_perception.py).
+perception/faults.py's, each of the last three present with probability LOOK_EACH), so the
+networks learn the ragged, holed hand masks a worse camera gives; the other half through the
+clean camera the scene renders. The bench scores the networks on clean frames and under the
+fault module's faults (tools/bench/bench_perception.py).
 
 The frame then goes through the perception pipeline exactly as at run time: skin in the
 overhead frame, the working hand found, its close-up read out of the high-resolution sensor,
@@ -51,6 +52,7 @@ TRANSITIVE_SHARE = 0.25
 REACH_Y = (-0.42, 0.15)  # across the table (metres): from the hand's rest at its edge (-0.4) to far in
 NOISE_SIGMA = 2.5  # camera noise, grey levels
 LOOK_SHARE = 0.5  # samples seen through a randomised camera (CameraLook)
+LOOK_EACH = 0.8  # ... each of its blur, read noise and JPEG present in such a sample
 EXPOSURE = (0.75, 1.35)  # the randomised camera: exposure gain
 CAST = (0.87, 1.15)  # ... each channel's gain besides
 LOOK_NOISE = (0.0, 9.0)  # ... read noise s.d., grey levels
@@ -81,7 +83,7 @@ class CameraLook:
     def draw(cls, rng: np.random.Generator) -> CameraLook:
         exposure = rng.uniform(*EXPOSURE)
         gains = tuple(float(exposure * g) for g in rng.uniform(*CAST, 3))
-        on = rng.random(3) < 0.6
+        on = rng.random(3) < LOOK_EACH
         return cls(gains, float(rng.uniform(*LOOK_BLUR)) * on[0], float(rng.uniform(*LOOK_NOISE)) * on[1],
                    int(rng.integers(LOOK_QUALITY[0], LOOK_QUALITY[1] + 1)) * int(on[2]))
 
