@@ -390,3 +390,27 @@ def test_a_fault_reaches_perception_through_a_sweep_job(tmp_path):
     assert counts["dropped"] > 0 and counts["late"] > 0
     share = (counts["dropped"] + counts["late"]) / faulty["frames"]
     assert 0.15 < share < 0.45  # 0.3 x 0.5 dropped and as many late
+
+
+def test_the_readme_table_tool_counts_each_scenario_under_each_condition(tmp_path):
+    """tools/sweep_table.py: a cell is passed/runs of one scenario under one condition, the
+    columns in FAULTS' order, a pooled row, the failures and the code digests listed."""
+    def row(file, fault, seed, passed, noise=0.0):
+        return {"code": "c0de", "file": file, "seed": seed, "noise": noise, "fault": fault, "passed": passed,
+                "error": None, "first_failure": None if passed else {"step": 1, "expected": "a", "suggested": "b"},
+                "lag_s": [0.1, 0.3], "digest": "d", "method": "irl"}
+    stack, cup = "tasks/cube_stacking/scenarios/fig10.yaml", "tasks/table_setting/scenarios/cup_first.yaml"
+    rows = [row(stack, "sensor=0.5", 0, True), row(stack, "sensor=0.5", 1, False), row(stack, "light=0.5", 0, True),
+            row(cup, "light=0.5", 0, True), row(cup, "light=0.5", 1, True)]
+    (tmp_path / "results.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
+    done = subprocess.run([sys.executable, "tools/sweep_table.py", str(tmp_path)], capture_output=True, text=True,
+                          cwd=Path(__file__).resolve().parents[1], timeout=60)
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[0] == "| scenario | light=0.5 | sensor=0.5 |"
+    assert "| cube_stacking/fig10 | 1/1 | 1/2 |" in lines
+    assert "| table_setting/cup_first | 2/2 | - |" in lines
+    assert "| **all** | **3/3** | **1/2** |" in lines
+    assert "| mean lag a step, all | 0.20 s | 0.20 s |" in lines
+    assert "5 rows, seeds 0-1 (2), code c0de" in done.stdout
+    assert f"failed: {stack} seed 1 sensor=0.5 noise 0.0" in done.stdout
