@@ -25,14 +25,20 @@ from testbed.viewer.state import (
     ChooseTask,
     Command,
     DoHumanAction,
+    HandBack,
+    MoveHand,
     Pause,
     Play,
+    PointHand,
     RejectAssist,
     Reset,
+    SeatView,
     SetSpeed,
+    ShapeHand,
     StatusView,
     StepOnce,
     SuggestionView,
+    TakeSeat,
     ViewState,
 )
 
@@ -123,6 +129,7 @@ class App:
         self._remainder = 0.0
         self._step_once = False
         self._script_done_at: float | None = None
+        self.seated = False  # a person in the browser seat drives the human's working hand
         if scenario is not None:
             check_scenario(scenario)  # a step the task's models forbid: refused before anything runs
         self._load(task)
@@ -141,6 +148,8 @@ class App:
         self._script_done_at = None
         self._seen_events = 0
         self.assist = None
+        if self.seated:
+            self.world.take_seat()  # a reset or a new task keeps the person in the seat
         self.frame = self.world.render()
         self.frame_seq += 1
         for agent in self.agents:
@@ -196,8 +205,8 @@ class App:
     def _feed_script(self) -> None:
         """Submit the scenario's next human step once the human is free."""
         world = self.world
-        if self.scenario is None or not world.idle:
-            return
+        if self.scenario is None or not world.idle or world.human.seated:
+            return  # the scripted human waits while a person drives
         steps = [s for s in self.scenario.steps if s.human or s.robot]
         if self._cursor < len(steps):
             step = steps[self._cursor]
@@ -254,6 +263,20 @@ class App:
             self.assist = None
         elif isinstance(command, RejectAssist):
             self.assist = None
+        elif isinstance(command, TakeSeat):
+            self.seated = True
+            self.world.take_seat()
+        elif isinstance(command, HandBack):
+            self.seated = False
+            self.world.hand_back()
+        elif isinstance(command, MoveHand):
+            if (command.goal is None) == (command.delta is None):
+                raise BadInput("hand", "a goal or a delta for the palm (one of them)")
+            self.world.drive_hand(goal=command.goal, delta=command.delta)
+        elif isinstance(command, PointHand):
+            self.world.point_hand(command.ray_origin, command.ray_direction)
+        elif isinstance(command, ShapeHand):
+            self.world.shape_hand(command.gesture)
         elif isinstance(command, AgentCommand):
             agent = next((a for a in self.agents if a.name == command.agent), None)
             if agent is None:
@@ -263,12 +286,22 @@ class App:
 
     # ------------------------------------------------------------------ publishing
 
+    def _seat_view(self) -> SeatView:
+        human = self.world.human
+        person = human.person
+        if person is None:
+            return SeatView(seated=human.seated, waiting=human.seated)
+        held = human.hand.held
+        return SeatView(True, goal=tuple(round(float(v), 4) for v in person.goal()),
+                        holding=held.name if held is not None else None,
+                        last=person.events[-1] if person.events else "")
+
     def _publish(self) -> None:
         if self.viewer is None or not self.viewer.wants_state():
             return
         world = self.world
         human = world.human.action.name if world.human.action else "idle"
-        activity = f"human: {human}"
+        activity = "human: driven by a person in the seat" if world.human.person is not None else f"human: {human}"
         if world.robot is not None and world.robot.busy:
             activity += " · robot: moving"
         suggestion, extras = None, {}
@@ -277,6 +310,7 @@ class App:
             extras.update(agent.extras())
         appearance = {(name, link): rgba for name, body in world.bodies.items()
                       for link, rgba in body.colour_overrides.items()}
+        extras["seat"] = self._seat_view()
         self.viewer.publish(ViewState(
             snapshot=world.snapshot(),
             status=StatusView(world.task.name, world.step_count, world.time, self.stats.fps,

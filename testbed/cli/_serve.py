@@ -47,6 +47,8 @@ def intention_for(viewer, perception, predictor: str = "irl") -> list:
 def serve(args: argparse.Namespace, app, viewer) -> int:
     """Print where to look, tick until interrupted (or --steps), then say what happened."""
     print(f"testbed: serving {app.task_name} at {viewer.url}", file=sys.stderr, flush=True)
+    if viewer.seat_url is not None:  # the invited browser's address, a new token at every start
+        print(f"seat: {viewer.seat_url}", file=sys.stderr, flush=True)
     if args.host not in ("127.0.0.1", "localhost", "::1"):
         print(f"testbed: listening on {args.host}: any machine that can reach this one can watch"
               + ("" if args.read_only else " and drive the scene"), file=sys.stderr, flush=True)

@@ -26,6 +26,7 @@ from testbed.sim.bodies import Body
 from testbed.sim.gestures import gesture_vector
 from testbed.sim.hand import YAW_FORWARD, Hand, palm_down
 from testbed.sim.motion import Do, Motion, Phase, Script, Until, Wait
+from testbed.sim.person import PersonHand
 from testbed.sim.poses import from_euler, upright, yaw_of
 from testbed.sim.stage import Stage
 from testbed.sim.trajectory import wrap_near
@@ -41,6 +42,8 @@ WRAP_GESTURES = ("Grip", "Hold")
 
 #: Base durations of the movement parts, seconds (divided by the run's speed factor).
 REACH, DESCEND, CLOSE, LIFT, CARRY, LOWER, OPEN, RETREAT = 1.2, 0.5, 0.35, 0.5, 1.4, 0.5, 0.3, 1.0
+#: How high over the grasp point the hand arrives before coming straight down (m).
+APPROACH_HEIGHT = 0.07
 #: Palm heights above the table top: empty-handed travel, and held props' clearance.
 EMPTY_TRAVEL = 0.22
 CARRY_CLEARANCE = 0.17
@@ -104,6 +107,10 @@ class SimulatedHuman:
     action: TaskAction | None = None
     variation: Variation = field(default_factory=Variation)
     history: list[ActionRecord] = field(default_factory=list)
+    #: The working hand under a person's control (the browser seat; person.py), and whether a
+    #: person waits for the scripted action under way to end before they take it.
+    person: PersonHand | None = None
+    seat_wanted: bool = False
 
     # ------------------------------------------------------------------ interface
 
@@ -119,7 +126,41 @@ class SimulatedHuman:
         return {h.name: (h.held.name if h.held else None) for h in self.hands.values()}
 
     def phase(self) -> Phase:
-        return self.script.phase if self.script else Phase(self.hand.gesture, STOP)
+        if self.script:
+            return self.script.phase
+        if self.person is not None and self.person.motion is not None and self.person.motion.phase is not None:
+            return self.person.motion.phase
+        return Phase(self.hand.gesture, STOP)
+
+    @property
+    def seated(self) -> bool:
+        """Whether a person has the working hand, or waits for the scripted action to end."""
+        return self.person is not None or self.seat_wanted
+
+    def take_seat(self) -> None:
+        """A person takes the working hand: at once if the human is idle, else once the
+        scripted action under way has ended (the scripts wait while a person drives)."""
+        self.seat_wanted = True
+        self._seat_person()
+
+    def hand_back(self) -> None:
+        """The person leaves: the scripts go on from wherever the hand was left (a move under
+        way stops where its set-point is; what the hand holds, it still holds)."""
+        if self.person is not None and self.person.motion is not None:
+            self.hand.drive_velocity = np.zeros(6)
+            self.hand.finger_velocity = np.zeros_like(self.hand.finger_velocity)
+        self.person, self.seat_wanted = None, False
+
+    def _seat_person(self) -> None:
+        if not self.seat_wanted or self.script is not None or self.person is not None:
+            return
+        task = self.stage.task
+        rest = np.array(task.human.rest[self.working_side])
+        sources = tuple(self.stage.props[p.name] for p in task.props
+                        if p.supplies is not None and task.substances.form(p.supplies) == "solid")
+        self.person = PersonHand(self.hand, dict(self.stage.props), task.table.height,
+                                 (rest[:2] + np.array([0.0, -0.25]), REACH_LIMIT), sources)
+        self.seat_wanted = False
 
     def start(self, name: str) -> None:
         """Begin the named action; BadInput if it is unknown or physically impossible right now
@@ -127,6 +168,9 @@ class SimulatedHuman:
         if self.busy:
             raise BadInput(f"action {name!r}", Problem("human", "an idle human",
                                                        f"still doing {self.action.name!r}"))
+        if self.seated:
+            raise BadInput(f"action {name!r}", Problem("human", "the human's hand free for the script",
+                                                       "a person in the seat drives it"))
         action = self.stage.task.actions.get(" ".join(name.split()))
         if action is None:
             raise BadInput(f"action {name!r}", Problem(
@@ -143,6 +187,9 @@ class SimulatedHuman:
         if self.script is not None and self.script.tick(now):
             self.history[-1].end = now
             self.script, self.action = None, None
+            self._seat_person()
+        if self.person is not None:
+            self.person.tick(now)
         for hand in self.hands.values():
             hand.apply()
 
@@ -231,14 +278,10 @@ class SimulatedHuman:
         """Reach over `prop`, come down on its grasp frame, close the hand and take it."""
         hand, v, table = self.hand, self.variation, self.table()
         gesture = gesture or DEFAULT_GRIP
-        yaw = self.grasp_yaw(prop)
         fingers = self._jittered(gesture)
-        if gesture in WRAP_GESTURES:
-            g = self.wrap_palm(prop, yaw, fingers)
-        else:
-            g = np.array(prop.link_pose("grasp").position)
+        g, yaw = self.grasp_point(prop, gesture, fingers)
         g = g + np.array([*v.aim, 0.0])
-        above = [g[0], g[1], g[2] + 0.07, yaw, 0.0, 0.0]
+        above = [g[0], g[1], g[2] + APPROACH_HEIGHT, yaw, 0.0, 0.0]
         yield self.reach(hand, above, REACH, "Empty", over=table + EMPTY_TRAVEL,
                          phase=Phase("Empty", TRANSPORT_EMPTY))
         yield Do(lambda: hand.body.set_collision_with(prop, False))
@@ -250,6 +293,22 @@ class SimulatedHuman:
         if hold:
             yield self.reach(hand, self.hold_point(prop), CARRY, phase=Phase(gesture, TRANSPORT_LOADED))
             yield Wait(0.2 + v.pause, Phase(gesture, STOP))
+
+    def grasp_point(self, prop: Body, gesture: str, fingers: np.ndarray | None = None) -> tuple[np.ndarray, float]:
+        """Where the palm closes on `prop` in `gesture`, and its yaw: round the prop for a
+        wrapping gesture, at its grasp frame (the pot's handle, the spoon's) for the others."""
+        yaw = self.grasp_yaw(prop)
+        if gesture in WRAP_GESTURES:
+            return self.wrap_palm(prop, yaw, gesture_vector(gesture) if fingers is None else fingers), yaw
+        return np.array(prop.link_pose("grasp").position), yaw
+
+    def approach(self, prop: Body) -> np.ndarray:
+        """The drive over `prop` from which the hand comes straight down on it, in the gesture
+        the task takes it with (the action that takes it names it; else DEFAULT_GRIP)."""
+        takes = [a for a in self.stage.task.actions.values() if a.target == prop.name and motion(a.motion).takes]
+        gesture = next((a.gesture or motion(a.motion).gesture for a in takes), None) or DEFAULT_GRIP
+        g, yaw = self.grasp_point(prop, gesture)
+        return np.array([g[0], g[1], g[2] + APPROACH_HEIGHT, yaw, 0.0, 0.0])
 
     def wrap_palm(self, prop: Body, yaw: float, fingers: np.ndarray) -> np.ndarray:
         """Palm position for a wrapping grasp: fingertips just beyond the prop's far side,

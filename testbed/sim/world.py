@@ -61,6 +61,10 @@ STATIC = (FLOOR, "table", "inside_area")
 #: How far any visual shape reaches beyond its link's frame (m): the forearm 0.13 behind its
 #: frame, a Panda link's shell 0.12; a close-up leaves out the bodies this far outside its view.
 VISUAL_REACH = 0.2
+#: A click's ray reaches this far (m); the palm sent over a clicked point of the table keeps at
+#: least POINT_CLEARANCE over what stands there.
+RAY_LENGTH = 10.0
+POINT_CLEARANCE = 0.12
 
 
 @dataclass(frozen=True)
@@ -336,6 +340,74 @@ class World:
         else:
             raise BadInput("command", Problem("command", "a HumanCommand, RobotAssist or BearBehaviour",
                                               type(command).__name__))
+
+    # ------------------------------------------------------------------ the browser seat
+
+    def take_seat(self) -> None:
+        """A person takes the human's working hand (once the scripted action under way ends)."""
+        self.human.take_seat()
+
+    def hand_back(self) -> None:
+        """The person leaves the seat; the scripts go on from where the hand was left."""
+        self.human.hand_back()
+
+    def _person(self):
+        if self.human.person is None:
+            waiting = f" (it is the person's once {self.human.action.name!r} ends)" if self.human.seat_wanted \
+                and self.human.action is not None else ""
+            raise BadInput("hand", Problem("seat", "a person in the seat", "nobody drives the hand" + waiting))
+        return self.human.person
+
+    def drive_hand(self, goal=None, delta=None) -> np.ndarray:
+        """Send the person's palm to a drive `goal` (x, y, z, yaw, pitch, roll) or by `delta`
+        from where it is going, at a human pace (person.py); returns the goal taken."""
+        person = self._person()
+        return person.move_to(goal, self.time) if goal is not None else person.nudge(delta, self.time)
+
+    def point_hand(self, origin, direction) -> tuple[str, np.ndarray]:
+        """A click's ray: the person's palm goes over what it hits first (hands aside). Over a
+        free prop, to where the hand comes straight down on it (`SimulatedHuman.approach`);
+        over the table (or a prop while the hand holds one), to that point at the palm's height
+        now, no lower than POINT_CLEARANCE over the surface there. Returns what was hit and the goal."""
+        person = self._person()
+        hit = self._ray_hit(np.asarray(origin, float), np.asarray(direction, float))
+        if hit is None:
+            raise BadInput("click", Problem("ray", "a click on the table or a prop", "it hit nothing the hand can go to"))
+        name, point = hit
+        prop = self.props.get(name)
+        if prop is not None and self.human.hand.held is None:
+            goal = self.human.approach(prop)
+        else:
+            goal = person.goal()
+            goal[:2] = point[:2]
+            goal[2] = max(goal[2], self.support_height(point[:2]) + POINT_CLEARANCE)
+        return name, person.move_to(goal, self.time)
+
+    def _ray_hit(self, origin: np.ndarray, direction: np.ndarray) -> tuple[str, np.ndarray] | None:
+        """The first body (by name) and point a ray hits, the hands and what they hold left out."""
+        norm = float(np.linalg.norm(direction))
+        if not np.isfinite(origin).all() or not np.isfinite(direction).all() or norm == 0:
+            raise BadInput("click", Problem("ray", "a finite origin and direction", f"{origin}, {direction}"))
+        direction = direction / norm
+        names = {body.uid: name for name, body in self.bodies.items()}
+        skip = {b.uid for n, b in self.bodies.items() if n.startswith("hand_")} | {
+            h.held.uid for h in self.human.hands.values() if h.held is not None}
+        start = origin
+        for _ in range(8):  # past each skipped body in turn
+            uid, _link, fraction, point, _normal = p.rayTest(start.tolist(), (start + RAY_LENGTH * direction).tolist(),
+                                                             physicsClientId=self.client)[0]
+            if uid < 0:
+                return None
+            point = np.array(point)
+            if uid not in skip:
+                return names.get(uid, str(uid)), point
+            start = point + 1e-3 * direction
+        return None
+
+    def shape_hand(self, gesture: str) -> None:
+        """Close the person's hand into a gesture (a grasp only where the fingers close on a
+        prop) or open it (`Empty`: let go)."""
+        self._person().shape(gesture, self.time)
 
     # ------------------------------------------------------------------ sensing
 

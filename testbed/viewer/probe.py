@@ -1,9 +1,11 @@
 """A headless viser client: connects like a browser and records what the server sends.
 
 For tests and benchmarks: which scene nodes a client was given, the last pose it was told
-for each, how many messages and bytes arrived. It speaks viser's wire format (a zstd-compressed
-msgpack header followed by raw binary buffers) and never sends anything back, so it sees
-exactly what a passive browser would.
+for each, how many messages and bytes arrived, which buttons and commands it was shown and
+which notices. It speaks viser's wire format (a zstd-compressed msgpack header followed by raw
+binary buffers). It sends nothing but its first camera pose unless told to press a button,
+trigger a command or click the canvas (`click`, `trigger`, `click_scene`), as a browser would;
+`path` opens its websocket where a browser given `?websocket=...PATH` would (the seat's).
 """
 
 from __future__ import annotations
@@ -27,11 +29,14 @@ class ProbeRecord:
     pose_updates: int = 0  # position or orientation messages for a scene node
     bytes: int = 0
     types: dict[str, int] = field(default_factory=dict)
+    buttons: dict[str, str] = field(default_factory=dict)  # label -> uuid
+    commands: dict[str, str] = field(default_factory=dict)  # label -> uuid
+    notices: list[tuple[str, str]] = field(default_factory=list)  # (title, body)
 
 
 class ViserProbe:
-    def __init__(self, url: str):
-        ws_url = url.replace("http://", "ws://")
+    def __init__(self, url: str, path: str = ""):
+        ws_url = url.replace("http://", "ws://").rstrip("/") + path
         self._ws = websockets.sync.client.connect(ws_url, subprotocols=[f"viser-v{viser.__version__}"],
                                                   max_size=None, open_timeout=10)
         self.record = ProbeRecord()
@@ -50,7 +55,34 @@ class ViserProbe:
         camera = _messages.ViewerCameraMessage(
             wxyz=(1.0, 0.0, 0.0, 0.0), position=(0.0, -1.5, 2.3), fov=1.0, near=0.01, far=100.0,
             image_height=480, image_width=640, look_at=(0.0, 0.0, 0.75), up_direction=(0.0, 0.0, 1.0))
-        self._ws.send(msgspec.msgpack.encode(camera.as_serializable_dict()))
+        self._send(camera)
+
+    def _send(self, message) -> None:
+        self._ws.send(msgspec.msgpack.encode(message.as_serializable_dict()))
+
+    def click(self, label: str) -> None:
+        """Press the button labelled `label` (as a browser's click does)."""
+        from viser import _messages
+
+        self._send(_messages.GuiUpdateMessage(self._uuid("buttons", label), {"value": True}))
+
+    def trigger(self, label: str) -> None:
+        """Trigger the command labelled `label` (its hotkey, or the command palette)."""
+        from viser import _messages
+
+        self._send(_messages.CommandTriggerMessage(self._uuid("commands", label)))
+
+    def click_scene(self, origin, direction) -> None:
+        """A click on the canvas along the ray from `origin` in `direction` (world frame)."""
+        from viser import _messages
+
+        self._send(_messages.ScenePointerMessage("click", tuple(map(float, origin)), tuple(map(float, direction)),
+                                                 ((0.5, 0.5),), None))
+
+    def _uuid(self, kind: str, label: str) -> str:
+        if not self.wait_for(lambda r: label in getattr(r, kind), timeout=10):
+            raise KeyError(f"no {kind[:-1]} {label!r} was shown to this client")
+        return getattr(self.snapshot(), kind)[label]
 
     def _receive(self) -> None:
         while self._running:
@@ -75,6 +107,14 @@ class ViserProbe:
                 kind = message.get("type", "?")
                 rec.messages += 1
                 rec.types[kind] = rec.types.get(kind, 0) + 1
+                props = message.get("props") or {}
+                if kind == "GuiButtonMessage":
+                    rec.buttons[props.get("label")] = message["uuid"]
+                elif kind == "RegisterCommandMessage":
+                    rec.commands[props.get("label")] = message["uuid"]
+                elif kind == "NotificationShowMessage":
+                    rec.notices.append((str(props.get("title", message.get("title", ""))),
+                                        str(props.get("body", message.get("body", "")))))
                 name = message.get("name")
                 if name is None:
                     continue
@@ -96,7 +136,8 @@ class ViserProbe:
         with self._lock:
             r = self.record
             return ProbeRecord(set(r.nodes), dict(r.positions), dict(r.orientations), r.messages,
-                               r.pose_updates, r.bytes, dict(r.types))
+                               r.pose_updates, r.bytes, dict(r.types), dict(r.buttons), dict(r.commands),
+                               list(r.notices))
 
     def wait_for(self, condition, timeout: float = 10.0) -> bool:
         end = time.perf_counter() + timeout

@@ -4,6 +4,10 @@ One thread pushes at PUSH_HZ: the latest `ViewState`'s changed link poses (insid
 `server.atomic()`, then a flush) and each panel's update. Browser callbacks only validate and
 enqueue `Command`s; the app's loop drains the queue. A refused command is a notification in
 the browser that sent it. Binds 127.0.0.1 unless told otherwise.
+
+Only an invited browser, one that opened the seat's address (`seat_url`, a new token at every
+start: seat.py), may press a button, approve the arm's move or take the seat; the check is made
+here, on every command (`request`), and a watcher's attempt is refused with a notice.
 """
 
 from __future__ import annotations
@@ -28,20 +32,29 @@ from testbed.viewer.panels import (
     SuggestionPanel,
 )
 from testbed.viewer.scene_mirror import SceneMirror
+from testbed.viewer.seat import SeatAccess, seat_url
 from testbed.viewer.state import (
     SPEED_RANGE,
     ApproveAssist,
     ChooseTask,
     Command,
     DoHumanAction,
+    HandBack,
+    MoveHand,
     Pause,
     Play,
+    PointHand,
     RejectAssist,
     Reset,
     SetSpeed,
+    ShapeHand,
     StepOnce,
+    TakeSeat,
     ViewState,
 )
+
+#: Commands that drive the human's hand: only the seat's holder may send them.
+DRIVING = (MoveHand, PointHand, ShapeHand)
 
 PUSH_HZ = 30.0
 DEFAULT_HOST = "127.0.0.1"
@@ -77,11 +90,17 @@ class Viewer:
         self._actions: tuple[str, ...] = ()
         self._tasks: tuple[str, ...] = ()
         self.push_count = 0
+        #: Who may drive: None when read-only (every browser watches).
+        self.seat: SeatAccess | None = None if read_only else SeatAccess(_connection_paths(self.server))
         scenery.set_up(self.server)
         for panel in (StatusPanel(), SuggestionPanel(), CameraPanel(), AssistPanel()):
             self.add_panel(panel)
         if not read_only:
             self._build_controls()
+            from testbed.viewer.seat_controls import SeatControls
+
+            self.add_panel(SeatControls(self))
+            self.server.on_client_disconnect(self._client_left)
         self._thread = threading.Thread(target=self._push_loop, name="viewer-push", daemon=True)
         self._thread.start()
 
@@ -95,6 +114,11 @@ class Viewer:
     def url(self) -> str:
         host = "127.0.0.1" if self.host in ("0.0.0.0", "") else self.host
         return f"http://{host}:{self.port}"
+
+    @property
+    def seat_url(self) -> str | None:
+        """The address that invites a browser to drive (None when read-only)."""
+        return None if self.seat is None else seat_url(self.url, self.seat.token)
 
     def add_panel(self, panel: Panel) -> None:
         with self.server.gui.add_folder(panel.title, order=panel.order):
@@ -173,10 +197,10 @@ class Viewer:
         gui = self.server.gui
         with gui.add_folder("Controls", order=90.0):
             play, pause, step, reset = (gui.add_button(t) for t in ("Play", "Pause", "Step", "Reset"))
-            play.on_click(lambda e: self._put(Play(client_id=e.client_id)))
-            pause.on_click(lambda e: self._put(Pause(client_id=e.client_id)))
-            step.on_click(lambda e: self._put(StepOnce(client_id=e.client_id)))
-            reset.on_click(lambda e: self._put(Reset(client_id=e.client_id)))
+            play.on_click(lambda e: self.request(Play(client_id=e.client_id), "Play"))
+            pause.on_click(lambda e: self.request(Pause(client_id=e.client_id), "Pause"))
+            step.on_click(lambda e: self.request(StepOnce(client_id=e.client_id), "Step"))
+            reset.on_click(lambda e: self.request(Reset(client_id=e.client_id), "Reset"))
             self._task_menu = gui.add_dropdown("Task", options=("tabletop",), initial_value="tabletop")
             self._task_menu.on_update(lambda e: self._choose_task(e))
             self._speed = gui.add_slider("Speed", min=SPEED_RANGE[0], max=SPEED_RANGE[1], step=0.1,
@@ -186,10 +210,41 @@ class Viewer:
             do = gui.add_button("Do action")
             do.on_click(lambda e: self.request_action(self._action_menu.value, e.client_id))
             approve, reject = gui.add_button("Approve assist"), gui.add_button("Reject assist")
-            approve.on_click(lambda e: self._put(ApproveAssist(client_id=e.client_id)))
-            reject.on_click(lambda e: self._put(RejectAssist(client_id=e.client_id)))
+            approve.on_click(lambda e: self.request(ApproveAssist(client_id=e.client_id), "Approving the arm's move"))
+            reject.on_click(lambda e: self.request(RejectAssist(client_id=e.client_id), "Rejecting the arm's move"))
+
+    def request(self, command: Command, what: str) -> bool:
+        """Queue a browser's command if that browser may send it (checked here, on the
+        server, for every command); else tell that browser why not."""
+        seat = self.seat
+        if seat is None:
+            self.notify(command.client_id, "Watching only", "this viewer is read-only")
+            return False
+        if isinstance(command, TakeSeat):
+            refusal = seat.take(command.client_id) if command.client_id is not None else None
+        elif isinstance(command, HandBack):
+            refusal = seat.check(command.client_id, what)
+            if refusal is None and not seat.hand_back(command.client_id):
+                self.notify(command.client_id, "Not in the seat", "this browser does not hold the seat")
+                return False
+        elif isinstance(command, DRIVING):
+            refusal = seat.check_driver(command.client_id, what)
+        else:
+            refusal = seat.check(command.client_id, what)
+        if refusal is not None:
+            self.notify(command.client_id, refusal.title, refusal.body)
+            return False
+        self._put(command)
+        return True
+
+    def _client_left(self, client) -> None:
+        if self.seat is not None and self.seat.leave(client.client_id):
+            self._put(HandBack())  # the person left: the scripts drive again
 
     def _choose_task(self, event) -> None:
+        if self.seat is not None and (refusal := self.seat.check(event.client_id, "Choosing the task")):
+            self.notify(event.client_id, refusal.title, refusal.body)
+            return
         task = self._task_menu.value
         if self.mirror is not None and task == self.mirror.description.task:
             return
@@ -207,20 +262,19 @@ class Viewer:
         if not SPEED_RANGE[0] <= speed <= SPEED_RANGE[1]:
             self.notify(client_id, "Speed refused", f"{value!r} is outside {SPEED_RANGE[0]}..{SPEED_RANGE[1]}")
             return False
-        self._put(SetSpeed(speed, client_id=client_id))
-        return True
+        return self.request(SetSpeed(speed, client_id=client_id), "Changing the speed")
 
     def request_action(self, action, client_id: int | None = None) -> bool:
         """Validate a human action from a browser; refuse it with a notification if unknown."""
         if not isinstance(action, str) or action not in self._actions:
             self.notify(client_id, "Action refused", f"{action!r} is not an action of this task")
             return False
-        self._put(DoHumanAction(action, client_id=client_id))
-        return True
+        return self.request(DoHumanAction(action, client_id=client_id), "Choosing the human's action")
 
-    def send(self, command: Command) -> None:
-        """Queue a command for the loop (panels added by later layers use this)."""
-        self._put(command)
+    def send(self, command: Command, what: str = "This control") -> bool:
+        """Queue a browser's command for the loop if that browser may send it (panels added
+        by later layers use this; the same check as every other control)."""
+        return self.request(command, what)
 
     def _put(self, command: Command) -> None:
         self.commands.put(command)
@@ -232,3 +286,22 @@ class Viewer:
                 out.append(self.commands.get_nowait())
             except queue.Empty:
                 return out
+
+
+def _connection_paths(server: viser.ViserServer):
+    """A function from a client's id to the path its websocket was opened at (None once it has
+    gone), read from the server's own connection. viser keeps its connections in its websocket
+    server's `_live_connections` (viser 1.1); a viser without them cannot tell invited browsers
+    from watchers, and the viewer will not serve a seat it cannot guard."""
+    sockets = getattr(server, "_websock_server", None)
+    live = getattr(sockets, "_live_connections", None)
+    if not isinstance(live, dict):
+        raise RuntimeError(f"viser {viser.__version__} does not expose its websocket connections: the seat's "
+                           "token cannot be checked (testbed needs viser 1.1)")
+
+    def path_of(client_id: int) -> str | None:
+        connection = live.get(client_id)
+        request = getattr(connection, "request", None)
+        return getattr(request, "path", None)
+
+    return path_of

@@ -110,3 +110,52 @@ class AgentCommand(Command):
 
     agent: str
     payload: tuple[tuple[str, Any], ...] = ()
+
+
+# --------------------------------------------------------------------------- the browser seat
+
+
+@dataclass(frozen=True)
+class TakeSeat(Command):
+    """An invited browser takes the human's working hand (the scripted human waits)."""
+
+
+@dataclass(frozen=True)
+class HandBack(Command):
+    """The seat's holder hands the hand back to the scripts (or its browser left)."""
+
+
+@dataclass(frozen=True)
+class MoveHand(Command):
+    """Send the person's palm to a drive `goal` (x, y, z, yaw, pitch, roll; m and rad) or by a
+    `delta` of the same six from where it is going (a key)."""
+
+    goal: tuple[float, ...] | None = None
+    delta: tuple[float, ...] | None = None
+
+
+@dataclass(frozen=True)
+class PointHand(Command):
+    """A click on the canvas: the palm goes over what the ray from the camera hits first
+    (a prop, or the table), at a human pace."""
+
+    ray_origin: tuple[float, float, float]
+    ray_direction: tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class ShapeHand(Command):
+    """Close the person's hand into a gesture (Grip, GripTrans, Spoon, Hold) or open it (Empty)."""
+
+    gesture: str
+
+
+@dataclass(frozen=True)
+class SeatView:
+    """What the seat's panel shows: whether a person drives, and where the palm is going."""
+
+    seated: bool
+    waiting: bool = False  # the person waits for the scripted action under way to end
+    goal: tuple[float, ...] | None = None  # the palm's drive goal (x, y, z, yaw, pitch, roll)
+    holding: str | None = None
+    last: str = ""  # what the person's hand last did ("took cube_blue ...")
