@@ -100,7 +100,7 @@ def test_the_person_moves_at_a_human_pace_within_reach():
         world.take_seat()
         start = world.human.hand.drive.copy()
         goal = world.drive_hand(goal=start + [0.3, 0.3, 0, 0, 0, 0])
-        move = world.human.person.motion
+        move = world.human.person.motion  # the palm's move
         assert move.duration == pytest.approx(np.hypot(0.3, 0.3) / 0.35)
         world.step(24)  # 0.1 s: the palm has not jumped there
         assert np.linalg.norm(world.human.hand.measured_drive()[:2] - goal[:2]) > 0.3

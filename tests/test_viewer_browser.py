@@ -27,10 +27,10 @@ FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-ne
 
 
 @contextlib.contextmanager
-def serving(*args):
-    """`testbed ARGS --port 0` in a subprocess; yields the URL it prints. The rest of its
-    stderr is read on as it comes (a full pipe would stall the server) and, should the server
-    die, is in the failure's message."""
+def serving(*args, seat: bool = False):
+    """`testbed ARGS --port 0` in a subprocess; yields the URL it prints (and, with `seat`,
+    the `seat:` address too). The rest of its stderr is read on as it comes (a full pipe would
+    stall the server) and, should the server die, is in the failure's message."""
     proc = subprocess.Popen([sys.executable, "-m", "testbed.cli", *args, "--port", "0"], stderr=subprocess.PIPE,
                             text=True)
     lines: list[str] = []
@@ -41,11 +41,13 @@ def serving(*args):
             match = re.search(r"serving \S+ at (http://\S+)", line)
             if match:
                 url = match.group(1)
+            if url and (not seat or line.startswith("seat: ")):
+                seat_address = line.removeprefix("seat: ").strip() if seat else None
                 break
         assert url, f"testbed {args[0]} did not print its URL: {''.join(lines)[-3000:]}"
         reader = threading.Thread(target=lambda: lines.extend(proc.stderr), daemon=True)
         reader.start()
-        yield url
+        yield (url, seat_address) if seat else url
         assert proc.poll() is None, f"testbed {args[0]} died (exit {proc.returncode}): {''.join(lines)[-3000:]}"
     finally:
         proc.terminate()
@@ -268,3 +270,132 @@ def test_a_predictor_written_outside_the_package_is_checked_evaluated_and_served
         finally:
             browser.close()
     assert shown is not None and "plan_follower" in shown and "place the blue cube" in shown, shown
+
+
+def _seat_plan() -> dict:
+    """What the seat test needs of the scene, from a world built as `testbed view` builds it:
+    where each cube's top and the stack's place are (to click them where the viewer's initial
+    camera shows them), and the heights that say how many presses of F bring the palm down."""
+    from testbed.sim.human import APPROACH_HEIGHT
+    from testbed.sim.world import POINT_CLEARANCE, World
+
+    with World.build("cube_stacking", seed=0) as world:
+        table = world.task.table.height
+        plan = {"cubes": {}, "table": table, "clearance": POINT_CLEARANCE, "approach": APPROACH_HEIGHT,
+                "place": np.array([*world.task.places["stack"], table]),
+                "rest": np.array([*world.task.human.rest[world.human.working_side][:2], table])}
+        for colour in ("blue", "red"):
+            cube = world.props[f"cube_{colour}"]
+            lo, hi = cube.aabb()
+            grasp_z = world.human.approach(cube)[2] - APPROACH_HEIGHT
+            plan["cubes"][colour] = {"top": np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, hi[2]]),
+                                     "grasp_z": grasp_z, "palm_over_bottom": grasp_z - lo[2],
+                                     "height": hi[2] - lo[2]}
+        return plan
+
+
+def test_a_person_in_the_seat_stacks_cubes_with_keys_and_clicks_and_a_watcher_is_refused():
+    """The issue's person, in a real headless Chromium: opens the `seat:` address that
+    `testbed view` printed, takes the seat, and does cube stacking's first two steps with clicks
+    on the canvas (where the viewer's fixed initial camera shows each cube) and keys alone: F to
+    come down, 1 to close into Grip, R to rise, 0 to open. The suggestion follows Fig. 10's:
+    place green after blue, then remove red, in the warning colour. A second browser, on the
+    plain address, is refused the seat and every button."""
+    from playwright.sync_api import sync_playwright
+
+    from testbed.viewer.scenery import initial_view_pixels
+
+    plan = _seat_plan()
+    width, height, step = 960, 640, 0.01  # the viewer's STEP_Z (a small page: software WebGL is slow)
+    log: list = []  # (wall s, the seat's status, the suggestion) at each arrival, for a failure's message
+    started = time.time()
+
+    def canvas_point(point) -> tuple[float, float]:
+        col, row = initial_view_pixels(np.asarray(point, float), width, height)[0]
+        return float(col), float(row)
+
+    def suggestion(page) -> tuple[str, bool] | None:
+        shown = page.evaluate("""() => { const span = document.querySelector('#suggestion span');
+            return span ? [span.innerText, span.getAttribute('style') || ''] : null; }""")
+        return None if shown is None else (shown[0].strip(), "d69e2e" in shown[1].lower())
+
+    def seat_status(page) -> str:
+        return page.evaluate("() => { const e = document.querySelector('#seat-status'); return e ? e.innerText : ''; }")
+
+    def wait_for(page, text: str, timeout: float = 60.0) -> bool:
+        """Until the seat's status line says `text` (read from its own element: the whole
+        page's text takes the browser too long to gather for a person's pace)."""
+        deadline = time.time() + timeout
+        while time.time() < deadline:
+            if text in seat_status(page):
+                return True
+            time.sleep(0.03)
+        return False
+
+    def arrived(page) -> None:
+        """Wait until the seat's status has said the palm moves and then that it is still (the
+        scene may run slower than real time on a loaded machine), and go on at once: an open
+        hand kept still for 1.2 s after work is a stop, a step of its own."""
+        wait_for(page, "palm moving", 1.0)
+        assert wait_for(page, "palm still"), seat_status(page)
+        log.append((round(time.time() - started, 1), seat_status(page).replace("\n", " | "), suggestion(page)))
+
+    def press(page, key: str, times: int = 1) -> None:
+        for _ in range(times):
+            page.keyboard.press(key)
+        arrived(page)
+
+    def click(page, point) -> None:
+        page.mouse.click(*canvas_point(point))
+        arrived(page)
+
+    # a fifth of real time: a browser on a loaded 2-core machine takes seconds between keys,
+    # and an open hand still for 1.2 s of the scene's time after work would be a stop
+    with serving("view", "--task", "cube_stacking", "--steps", "2000000", "--speed", "0.2",
+                 seat=True) as (url, seat), \
+            sync_playwright() as pw:
+        browser = pw.chromium.launch(executable_path=CHROMIUM, args=FLAGS, headless=True)
+        try:
+            person = browser.new_page(viewport={"width": width, "height": height})
+            person.goto(seat)
+            person.wait_for_selector("#suggestion", timeout=60_000)
+            watcher = browser.new_page(viewport={"width": width, "height": height})
+            watcher.goto(url)
+            watcher.wait_for_selector("#suggestion", timeout=60_000)
+            for label in ("Take the seat", "Pause", "Approve assist"):
+                watcher.get_by_role("button", name=label).click()
+            deadline = time.time() + 30
+            while "Watching only" not in watcher.inner_text("body") and time.time() < deadline:
+                time.sleep(0.2)
+            assert "Watching only" in watcher.inner_text("body"), watcher.inner_text("body")[:2000]
+            assert "a person drives the hand" not in seat_status(watcher)
+
+            person.get_by_role("button", name="Take the seat").click()
+            assert wait_for(person, "a person drives the hand"), seat_status(person)
+            seen, stacked = [], 0
+            for colour, then in (("blue", plan["cubes"]["red"]["top"]), ("red", plan["rest"])):
+                cube = plan["cubes"][colour]
+                click(person, cube["top"])  # the palm goes over the cube
+                press(person, "f", int(round(plan["approach"] / step)))
+                press(person, "1")  # Grip
+                assert wait_for(person, f"holding cube_{colour}", 10), seat_status(person)
+                press(person, "r", 10)
+                click(person, plan["place"])  # over the stack's place, at least POINT_CLEARANCE over it
+                top = plan["table"] + stacked * cube["height"]
+                palm_now = max(cube["grasp_z"] + 10 * step, top + plan["clearance"])
+                palm_down = top + cube["palm_over_bottom"] + 0.004
+                press(person, "f", int(round((palm_now - palm_down) / step)))
+                before = suggestion(person)
+                person.keyboard.press("0")  # open: let go
+                assert wait_for(person, f"let go of cube_{colour}", 10), seat_status(person)
+                stacked += 1
+                # and move on at once, out of the camera's way (to the next cube, or the rest)
+                person.mouse.click(*canvas_point(then))
+                deadline = time.time() + 30
+                while suggestion(person) == before and time.time() < deadline:
+                    time.sleep(0.05)
+                seen.append(suggestion(person))
+                assert wait_for(person, "palm still")
+        finally:
+            browser.close()
+    assert seen == [("place the green cube", False), ("remove the red cube", True)], (seen, log)

@@ -294,7 +294,7 @@ class App:
         held = human.hand.held
         return SeatView(True, goal=tuple(round(float(v), 4) for v in person.goal()),
                         holding=held.name if held is not None else None,
-                        last=person.events[-1] if person.events else "")
+                        last=person.events[-1] if person.events else "", moving=person.busy)
 
     def _publish(self) -> None:
         if self.viewer is None or not self.viewer.wants_state():

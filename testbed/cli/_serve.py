@@ -7,6 +7,18 @@ import sys
 
 from testbed.cli._common import emit
 from testbed.viewer.server import DEFAULT_HOST
+from testbed.viewer.state import SPEED_RANGE
+
+
+def _speed(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not SPEED_RANGE[0] <= value <= SPEED_RANGE[1]:
+        raise argparse.ArgumentTypeError(f"a multiple of real time from {SPEED_RANGE[0]} to {SPEED_RANGE[1]}, "
+                                         f"got {text!r}")
+    return value
 
 
 def add_server_options(parser: argparse.ArgumentParser) -> None:
@@ -16,6 +28,9 @@ def add_server_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--port", type=int, default=8080, help="port (default 8080; 0 picks a free one)")
     parser.add_argument("--read-only", action="store_true", help="hide the controls (for audiences)")
     parser.add_argument("--steps", type=int, default=None, help="exit after this many physics steps")
+    parser.add_argument("--speed", type=_speed, default=1.0,
+                        help=f"the scene's pace, a multiple of real time ({SPEED_RANGE[0]} to {SPEED_RANGE[1]}; "
+                             "default 1): below 1 gives a person in the seat time to think")
     parser.add_argument("--json", action="store_true", help="print one JSON summary when it exits")
     parser.add_argument("--predictor", default="irl", metavar="PREDICTOR",
                         help="who suggests: irl (default), frequency, markov, bayes, gru, oracle, uniform, "
@@ -46,6 +61,7 @@ def intention_for(viewer, perception, predictor: str = "irl") -> list:
 
 def serve(args: argparse.Namespace, app, viewer) -> int:
     """Print where to look, tick until interrupted (or --steps), then say what happened."""
+    app.speed = args.speed
     print(f"testbed: serving {app.task_name} at {viewer.url}", file=sys.stderr, flush=True)
     if viewer.seat_url is not None:  # the invited browser's address, a new token at every start
         print(f"seat: {viewer.seat_url}", file=sys.stderr, flush=True)

@@ -128,8 +128,8 @@ class SimulatedHuman:
     def phase(self) -> Phase:
         if self.script:
             return self.script.phase
-        if self.person is not None and self.person.motion is not None and self.person.motion.phase is not None:
-            return self.person.motion.phase
+        if self.person is not None and self.person.phase is not None:
+            return self.person.phase
         return Phase(self.hand.gesture, STOP)
 
     @property
@@ -146,7 +146,7 @@ class SimulatedHuman:
     def hand_back(self) -> None:
         """The person leaves: the scripts go on from wherever the hand was left (a move under
         way stops where its set-point is; what the hand holds, it still holds)."""
-        if self.person is not None and self.person.motion is not None:
+        if self.person is not None and self.person.busy:
             self.hand.drive_velocity = np.zeros(6)
             self.hand.finger_velocity = np.zeros_like(self.hand.finger_velocity)
         self.person, self.seat_wanted = None, False

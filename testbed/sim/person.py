@@ -65,7 +65,8 @@ class PersonHand:
     table_height: float
     reach: tuple[np.ndarray, float]  # (the shoulder's x, y) and how far the arm reaches (m)
     spoon_sources: tuple[Body, ...] = ()  # props a held spoon may dip into (a solid's source)
-    motion: Move | None = None
+    motion: Move | None = None  # the palm's move under way
+    fingers: Move | None = None  # the fingers' closing or opening under way (alongside a move)
     _pending_gesture: str | None = None  # a gesture whose close ends in a grasp check
     _unclear: set[str] = field(default_factory=set)  # props whose contacts wait to come back
     events: list[str] = field(default_factory=list)  # what the person's hand did, for whoever drives
@@ -74,7 +75,7 @@ class PersonHand:
 
     @property
     def busy(self) -> bool:
-        return self.motion is not None
+        return self.motion is not None or self.fingers is not None
 
     def goal(self) -> np.ndarray:
         """Where the palm is going (its drive set-point's goal, or where it is)."""
@@ -91,7 +92,8 @@ class PersonHand:
         duration = max(MIN_MOVE, linear / PACE_LINEAR, angular / PACE_ANGULAR)
         held = self.hand.held is not None
         phase = Phase(self.hand.gesture, TRANSPORT_LOADED if held else TRANSPORT_EMPTY)
-        self._begin(self.hand.move(goal, duration, phase=phase), now)
+        self.motion = self.hand.move(goal, duration, phase=phase)
+        self.motion.begin(now)
         return goal
 
     def nudge(self, delta, now: float) -> np.ndarray:
@@ -104,31 +106,41 @@ class PersonHand:
             raise BadInput("hand", Problem("gesture", f"one of {', '.join(PERSON_GESTURES)} or {OPEN}",
                                            repr(gesture)))
         hand = self.hand
+        self._pending_gesture = None  # a new shape replaces an unfinished close
         if gesture == OPEN:
             phase = Phase(OPEN, RELEASE if hand.held is not None else TRANSPORT_EMPTY)
-            self._begin(hand.shape(OPEN, OPEN_TIME, phase, at_half=self._let_go), now)
+            self._shape(hand.shape(OPEN, OPEN_TIME, phase, at_half=self._let_go), now)
             return
         if hand.held is None:
             for name in self._near_props():
                 hand.body.set_collision_with(self.props[name], False)
                 self._unclear.add(name)
             self._pending_gesture = gesture
-        self._begin(hand.shape(gesture, CLOSE_TIME, Phase(gesture, GRASP)), now)
+        self._shape(hand.shape(gesture, CLOSE_TIME, Phase(gesture, GRASP)), now)
 
     # ------------------------------------------------------------------ each step
 
+    @property
+    def phase(self) -> Phase | None:
+        """What the hand is doing: the fingers' closing or opening, else the palm's move."""
+        for motion in (self.fingers, self.motion):
+            if motion is not None and motion.phase is not None:
+                return motion.phase
+        return None
+
     def tick(self, now: float) -> None:
-        """Advance the current move; a finished close checks what the fingers closed on."""
-        if self.motion is not None and self.motion.tick(now):
-            self.motion = None
+        """Advance the palm's move and the fingers' shape (each on its own: a person may close
+        the hand on the way); a finished close checks what the fingers closed on."""
+        if self.fingers is not None and self.fingers.tick(now):  # (a finished Move zeroes both rates:
+            self.fingers = None                                   # the palm's is set again just below)
             if self._pending_gesture is not None:
                 self._grasp_check()
+        if self.motion is not None and self.motion.tick(now):
+            self.motion = None
         self._restore_clear()
 
-    def _begin(self, motion: Move, now: float) -> None:
-        if self.motion is not None and self._pending_gesture is not None and motion.goal is None:
-            self._pending_gesture = None  # a new shape replaces an unfinished close
-        self.motion = motion
+    def _shape(self, motion: Move, now: float) -> None:
+        self.fingers = motion
         motion.begin(now)
 
     # ------------------------------------------------------------------ grasping

@@ -13,6 +13,8 @@ browser holds the seat (seat.py); a watcher's is refused with a notice.
 
 from __future__ import annotations
 
+import html
+
 import numpy as np
 
 from testbed.viewer.panels import Panel
@@ -66,7 +68,7 @@ class SeatControls(Panel):
 
     def build(self, gui) -> None:
         v = self.viewer
-        self._status = gui.add_markdown("Seat: free (the scripted human drives)")
+        self._status = gui.add_html(_status_html("Seat: free (the scripted human drives)"))
         take, back = gui.add_button("Take the seat"), gui.add_button("Hand back")
         take.on_click(lambda e: v.request(TakeSeat(client_id=e.client_id), "Taking the seat"))
         back.on_click(lambda e: v.request(HandBack(client_id=e.client_id), "Handing back"))
@@ -106,9 +108,10 @@ class SeatControls(Panel):
         elif view.waiting:
             text = "Seat: taken; the person's turn comes when the scripted action ends"
         else:
-            text = "Seat: **a person drives the hand**" + (f" · holding {view.holding}" if view.holding else "") \
-                + (f"  \n{view.last}" if view.last else "")
-        self._status.content = text
+            text = ("Seat: <b>a person drives the hand</b> · palm " + ("moving" if view.moving else "still")
+                    + (f" · holding {html.escape(view.holding)}" if view.holding else "")
+                    + (f"<br>{html.escape(view.last)}" if view.last else ""))
+        self._status.content = _status_html(text)
         self._place_gizmo(view, holder)
 
     def _place_gizmo(self, view: SeatView | None, holder: int | None) -> None:
@@ -138,6 +141,11 @@ class SeatControls(Panel):
         target = event.target
         goal = (*map(float, target.position), *_angles(target.wxyz))
         self.viewer.request(MoveHand(goal=goal, client_id=event.client_id), "Moving the hand")
+
+
+def _status_html(text: str) -> str:
+    """The seat's status line, in an element a page (or a test) can find: `#seat-status`."""
+    return f"<div id='seat-status'>{text}</div>"
 
 
 def _wxyz(angles) -> tuple[float, float, float, float]:

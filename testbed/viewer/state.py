@@ -159,3 +159,4 @@ class SeatView:
     goal: tuple[float, ...] | None = None  # the palm's drive goal (x, y, z, yaw, pitch, roll)
     holding: str | None = None
     last: str = ""  # what the person's hand last did ("took cube_blue ...")
+    moving: bool = False  # the palm is on its way to the goal
