@@ -25,6 +25,8 @@ from testbed.viewer.seat_controls import MOVES, STEP_Z
 from testbed.viewer.server import Viewer
 from testbed.viewer.state import HandBack, TakeSeat
 
+from seat_person import Person
+
 FIG10 = "tasks/cube_stacking/scenarios/fig10.yaml"
 
 
@@ -266,40 +268,12 @@ def test_a_persons_steps_reach_the_suggestions_through_the_camera_as_in_fig10():
     intent = IntentAgent(perception, "irl")
     app = App("cube_stacking", seed=3, agents=[perception, intent])
     world = app.world
-
-    def until_still(extra: float = 0.3) -> None:
-        while world.human.person.busy:
-            app.tick(1 / 30)
-        for _ in range(int(extra * 30)):
-            app.tick(1 / 30)
-
-    def send(command) -> None:
-        app.apply(command)
-        until_still(0.1)
-
     try:
-        from testbed.viewer.state import MoveHand, ShapeHand
-
-        app.apply(TakeSeat())
+        person = Person(app)
+        person.sit()
         seen = []
         for colour in ("blue", "red"):
-            cube = world.props[f"cube_{colour}"]
-            over = world.human.approach(cube)
-            send(MoveHand(goal=tuple(over)))
-            for _ in range(7):
-                app.apply(MoveHand(delta=(0, 0, -0.01, 0, 0, 0)))
-            until_still()
-            send(ShapeHand("Grip"))
-            send(MoveHand(goal=tuple(over + [0, 0, 0.08, 0, 0, 0])))
-            xy = world.task.places["stack"]
-            z = world.support_height(xy, exclude=cube.name) + float(cube.pose().position[2] - cube.aabb()[0][2]) + 0.004
-            low = world.human.hand.drive_holding(Pose((xy[0], xy[1], z), cube.pose().orientation))
-            send(MoveHand(goal=tuple(low + [0, 0, 0.08, 0, 0, 0])))
-            send(MoveHand(goal=tuple(low)))
-            send(ShapeHand("Empty"))
-            send(MoveHand(goal=tuple(low + [0, 0, 0.1, 0, 0, 0])))
-            send(MoveHand(goal=(*world.task.human.rest[world.human.working_side], np.pi / 2, 0, 0)))
-            until_still(0.5)  # not 1.2 s: a hand at rest that long after work is a stop
+            person.stack(colour, rest=0.5)  # not 1.2 s: a hand at rest that long after work is a stop
             s = intent.suggestion()
             seen.append((s.text, s.correction, tuple(perception.latest.objects.stack)))
         assert world.human.history == []  # no scripted action ran: every step was the person's

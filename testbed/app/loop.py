@@ -12,6 +12,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 
+from testbed.app.latency import LatencyMeter
 from testbed.app.rules import with_rules
 from testbed.contract.camera import CameraFrame
 from testbed.errors import BadInput
@@ -80,6 +81,12 @@ class Agent:
         """Data for this agent's own viewer panel (see `Viewer.add_panel`)."""
         return {}
 
+    def on_input(self, command: Command, world: World, refused: str | None) -> None:
+        """A browser's command, once the app carried it out (`refused`: why it could not)."""
+
+    def close(self) -> None:
+        """The app is closing: finish what is open."""
+
 
 def step_world(world: World, agents: list[Agent]) -> CameraFrame | None:
     """One physics step; when the camera is due, render and hand the frame to every agent."""
@@ -113,7 +120,7 @@ class LoopStats:
 
 class App:
     def __init__(self, task: str, seed: int = 0, viewer=None, scenario: Scenario | None = None,
-                 replay: bool = False, agents: list[Agent] | None = None):
+                 replay: bool = False, agents: list[Agent] | None = None, latency: LatencyMeter | None = None):
         self.task_name, self.seed = task, seed
         self.viewer = viewer
         self.scenario = scenario
@@ -122,6 +129,7 @@ class App:
         self.playing = True
         self.speed = 1.0
         self.stats = LoopStats()
+        self.latency = latency or LatencyMeter()  # input to motion, frame to suggestion (app/latency.py)
         self.frame: CameraFrame | None = None
         self.frame_seq = 0
         self.assist: RobotAssist | None = None
@@ -158,6 +166,8 @@ class App:
             self.viewer.show_scene(self.world.describe(), list(self.world.task.actions), available_tasks())
 
     def close(self) -> None:
+        for agent in self.agents:
+            agent.close()
         if self.world is not None:
             self.world.close()
             self.world = None
@@ -179,6 +189,7 @@ class App:
             self._advance(STEP_SECONDS if self._step_once else wall_seconds * self.speed)
             self._step_once = False
         self._publish()
+        self.latency.published()
         self.stats.tick()
 
     def _advance(self, sim_seconds: float) -> None:
@@ -191,8 +202,11 @@ class App:
             if self.world is not world:  # the finished script was replayed: a new world, from the next tick
                 self._remainder = 0.0
                 return
+            started = time.perf_counter()
             frame = step_world(world, self.agents)
+            self.latency.stepped(world.step_count)
             if frame is not None:
+                self.latency.frame(started)
                 self.frame = frame
                 self.frame_seq += 1
         for agent in self.agents:
@@ -237,7 +251,20 @@ class App:
                 self.viewer.notify(command.client_id, "Refused", err.message)
 
     def apply(self, command: Command) -> None:
-        """Carry out one command from a browser (BadInput if it cannot be done)."""
+        """Carry out one command from a browser (BadInput if it cannot be done); the latency
+        meter and every agent hear of it, done or refused."""
+        refused = None
+        try:
+            self._carry_out(command)
+        except BadInput as err:
+            refused = err.message
+            raise
+        finally:
+            self.latency.command(command, self.world.step_count, refused)
+            for agent in self.agents:
+                agent.on_input(command, self.world, refused)
+
+    def _carry_out(self, command: Command) -> None:
         if isinstance(command, Play):
             self.playing = True
         elif isinstance(command, Pause):
@@ -314,7 +341,7 @@ class App:
         self.viewer.publish(ViewState(
             snapshot=world.snapshot(),
             status=StatusView(world.task.name, world.step_count, world.time, self.stats.fps,
-                              self.playing, self.speed, activity),
+                              self.playing, self.speed, activity, self.latency.line()),
             camera=self.frame.rgb if self.frame is not None else None, camera_seq=self.frame_seq,
             suggestion=suggestion,
             assist=f"{self.assist.prop} to {self.assist.to}" if self.assist else None,

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+from pathlib import Path
 
 from testbed.cli._common import emit
 from testbed.viewer.server import DEFAULT_HOST
@@ -31,6 +32,10 @@ def add_server_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--speed", type=_speed, default=1.0,
                         help=f"the scene's pace, a multiple of real time ({SPEED_RANGE[0]} to {SPEED_RANGE[1]}; "
                              "default 1): below 1 gives a person in the seat time to think")
+    parser.add_argument("--record", type=Path, default=None, metavar="DIR",
+                        help="write each person's session in the seat to DIR/sessions/ (inputs, perception's "
+                             "readings, tracked steps, suggestions, latency); one that carries out a "
+                             "demonstrated task also to DIR/demonstrations/ for `task compile --include-sessions`")
     parser.add_argument("--json", action="store_true", help="print one JSON summary when it exits")
     parser.add_argument("--predictor", default="irl", metavar="PREDICTOR",
                         help="who suggests: irl (default), frequency, markov, bayes, gru, oracle, uniform, "
@@ -59,12 +64,44 @@ def intention_for(viewer, perception, predictor: str = "irl") -> list:
     return [IntentAgent(perception, predictor)]
 
 
+def check_record(args: argparse.Namespace) -> None:
+    """A `--record` folder that cannot be written is exit 2 before any port is taken."""
+    if args.record is None:
+        return
+    from testbed.errors import BadInput, Problem
+
+    try:
+        (args.record / "sessions").mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise BadInput(args.record, Problem("--record", "a folder the sessions can be written to", str(err))) from None
+
+
+def recording_for(args: argparse.Namespace, agents: list) -> tuple[list, object]:
+    """The agents with the session recorder after them where `--record` asks for it, and the
+    latency meter the app and the recorder share."""
+    from testbed.app.latency import LatencyMeter
+    from testbed.app.perception_agent import PerceptionAgent
+
+    meter = LatencyMeter()
+    if args.record is None:
+        return agents, meter
+    from testbed.app.intent_agent import IntentAgent
+    from testbed.app.session_recorder import SessionRecorder
+
+    check_record(args)
+    perception = next(a for a in agents if isinstance(a, PerceptionAgent))
+    intent = next((a for a in agents if isinstance(a, IntentAgent)), None)
+    return agents + [SessionRecorder(args.record, perception, intent, meter)], meter
+
+
 def serve(args: argparse.Namespace, app, viewer) -> int:
     """Print where to look, tick until interrupted (or --steps), then say what happened."""
     app.speed = args.speed
     print(f"testbed: serving {app.task_name} at {viewer.url}", file=sys.stderr, flush=True)
     if viewer.seat_url is not None:  # the invited browser's address, a new token at every start
         print(f"seat: {viewer.seat_url}", file=sys.stderr, flush=True)
+    if args.record is not None:
+        print(f"testbed: recording each session in the seat to {args.record}", file=sys.stderr, flush=True)
     if args.host not in ("127.0.0.1", "localhost", "::1"):
         print(f"testbed: listening on {args.host}: any machine that can reach this one can watch"
               + ("" if args.read_only else " and drive the scene"), file=sys.stderr, flush=True)
@@ -76,8 +113,12 @@ def serve(args: argparse.Namespace, app, viewer) -> int:
         world = app.world
         summary = {"task": app.task_name, "url": viewer.url, "steps": world.step_count,
                    "time": round(world.time, 3), "ticks": app.stats.ticks, "clients": viewer.clients(),
-                   "stack": list(world.task_state().stack), "contents": world.task_state().contents}
+                   "stack": list(world.task_state().stack), "contents": world.task_state().contents,
+                   "latency": app.latency.summary()}
+        recorders = [a for a in app.agents if type(a).__name__ == "SessionRecorder"]
         app.close()
         viewer.close()
+        if recorders:
+            summary["sessions"] = [str(p) for r in recorders for p in r.written]
     emit(args, summary, [f"served {summary['steps']} steps ({summary['time']} s) of {summary['task']}"])
     return 0

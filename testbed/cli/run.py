@@ -7,7 +7,7 @@ from __future__ import annotations
 import argparse
 
 from testbed.app.loop import App
-from testbed.cli._serve import add_server_options, perception_for, serve
+from testbed.cli._serve import add_server_options, check_record, perception_for, recording_for, serve
 from testbed.paths import tasks_dir
 from testbed.tasks.scenario import load_scenario
 from testbed.viewer.server import Viewer
@@ -27,6 +27,7 @@ def run(args: argparse.Namespace) -> int:
     from testbed.predict.loading import load_predictor
 
     load_predictor(args.predictor)  # a predictor that does not load: exit 2 before any port is taken
+    check_record(args)
     viewer = Viewer(host=args.host, port=args.port, read_only=args.read_only)
     try:
         # --- the teddy bear (HBKN intention reading): its agent in the loop, its panel in the viewer
@@ -34,10 +35,10 @@ def run(args: argparse.Namespace) -> int:
         from testbed.viewer.hbkn_panel import HBKNPanel
 
         viewer.add_panel(HBKNPanel(viewer))
-        agents = perception_for(viewer, args.predictor) + [BearAgent()]
+        agents, meter = recording_for(args, perception_for(viewer, args.predictor) + [BearAgent()])
         # ---
         app = App(scenario.task.path, seed=scenario.seed, viewer=viewer, scenario=scenario, replay=True,
-                  agents=agents)
+                  agents=agents, latency=meter)
     except BaseException:
         viewer.close()
         raise

@@ -3,7 +3,7 @@
     testbed task new NAME [--from TASK] [--dir DIR]          # a folder that already validates
     testbed task validate PATH [--physical [--trials N]]     # every problem, in three stages
     testbed task record PATH [--trials 100] [--jobs N] [--backend serial|processes|ray [--ray-address ADDR]]
-    testbed task compile PATH [--source auto|recorded|symbolic] [--force]
+    testbed task compile PATH [--source auto|recorded|symbolic] [--force] [--include-sessions DIR]
     testbed task diagram PATH --out FILE.svg|.png             # IRL and frequency side by side
     testbed task preview PATH [--out FILE.png] [--view]       # the overhead camera; the browser
 
@@ -74,6 +74,8 @@ def register(subparsers) -> None:
                    help="learn from the recordings (auto: where they exist) or the symbolic demonstrator")
     p.add_argument("--demonstration", action="append", default=None, help="compile only this one (repeatable)")
     p.add_argument("--force", action="store_true", help="compile even where the model is up to date")
+    p.add_argument("--include-sessions", type=Path, default=None, metavar="DIR",
+                   help="also learn from people's sessions recorded with `testbed run|view --record DIR`")
     _json(p)
     p.set_defaults(func=_compile)
     flag_aliases(p, demonstrations="demonstration", name_or_path="path")
@@ -202,12 +204,14 @@ def _compile(args: argparse.Namespace) -> int:
 
     task = load_task(args.path)
     only = tuple(args.demonstration) if args.demonstration else None
-    results = compile_task(task, args.source, args.force, only)
+    results = compile_task(task, args.source, args.force, only, args.include_sessions)
     lines = []
     for r in results:
         what = "compiled" if r.compiled else "up to date"
         diff = ", ".join(map(str, r.differences)) or "none"
-        lines.append(f"{r.model}/{r.demonstration}: {what} from {r.trials} {r.source} trials -> {r.path} "
+        trials = (f"{r.trials - r.sessions} {r.source} trials and {r.sessions} people's sessions" if r.sessions
+                  else f"{r.trials} {r.source} trials")
+        lines.append(f"{r.model}/{r.demonstration}: {what} from {trials} -> {r.path} "
                      f"(IRL and frequency differ at states: {diff})")
     emit(args, {"task": task.name, "compiled": [r.to_dict() for r in results]}, lines)
     return EXIT_OK

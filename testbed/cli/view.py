@@ -6,7 +6,7 @@ import argparse
 
 from testbed.app.loop import App
 from testbed.cli._common import flag_aliases
-from testbed.cli._serve import add_server_options, perception_for, serve
+from testbed.cli._serve import add_server_options, check_record, perception_for, recording_for, serve
 from testbed.tasks.loader import load_task
 from testbed.viewer.server import Viewer
 
@@ -25,9 +25,11 @@ def run(args: argparse.Namespace) -> int:
     from testbed.predict.loading import load_predictor
 
     load_predictor(args.predictor)  # a predictor that does not load: exit 2 before any port is taken
+    check_record(args)
     viewer = Viewer(host=args.host, port=args.port, read_only=args.read_only)
     try:
-        app = App(task.path, seed=args.seed, viewer=viewer, agents=perception_for(viewer, args.predictor))
+        agents, meter = recording_for(args, perception_for(viewer, args.predictor))
+        app = App(task.path, seed=args.seed, viewer=viewer, agents=agents, latency=meter)
     except BaseException:
         viewer.close()
         raise

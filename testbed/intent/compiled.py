@@ -58,11 +58,12 @@ class CompileResult:
     inputs: str
     differences: tuple[int, ...]  # state numbers where IRL and frequency differ
     written: bool = True  # False: compiled in memory only (an explicit other source, a read-only folder)
+    sessions: int = 0  # of the trials, those from people's sessions (`--include-sessions`)
 
     def to_dict(self) -> dict:
         return {"model": self.model, "demonstration": self.demonstration, "file": str(self.path),
                 "mdp_file": None if self.mdp_path is None else str(self.mdp_path), "compiled": self.compiled,
-                "source": self.source, "trials": self.trials, "inputs": self.inputs,
+                "source": self.source, "trials": self.trials, "sessions": self.sessions, "inputs": self.inputs,
                 "differences": list(self.differences)}
 
 
@@ -122,10 +123,17 @@ def model_scene(model: TaskModel) -> str:
     return scene_digest(load_task(model.file))
 
 
-def inputs_digest(model: TaskModel, demonstration: str, source: str) -> str:
-    """The hash of everything the compiled demonstration is made from, for `source` (resolved)."""
+def inputs_digest(model: TaskModel, demonstration: str, source: str, sessions: Path | None = None) -> str:
+    """The hash of everything the compiled demonstration is made from, for `source` (resolved),
+    and the file of people's sessions mixed in (`sessions_file`), if any."""
     recording = model.data_path(demonstration) if source == "recorded" else None
-    return compile_digest(list(model.files), recording, f"{source} {demonstration}", model_scene(model))
+    return compile_digest(list(model.files), recording, f"{source} {demonstration}", model_scene(model), sessions)
+
+
+def _sessions_of(doc: dict) -> Path | None:
+    """The sessions file a compiled document was made with (None: none)."""
+    mixed = doc.get("sessions")
+    return Path(mixed["file"]) if isinstance(mixed, dict) and mixed.get("file") else None
 
 
 def read_compiled(path: Path) -> dict | None:
@@ -143,53 +151,67 @@ def current(model: TaskModel, demonstration: str, source: str = "auto") -> dict 
     if doc is None:
         return None
     wanted = resolve_source(model, demonstration, source)
-    if doc.get("inputs") == inputs_digest(model, demonstration, wanted):
-        return doc
+    if doc.get("inputs") == inputs_digest(model, demonstration, wanted, _sessions_of(doc)):
+        return doc  # a model with people's sessions in it stays current while they are unchanged
     if source == "auto" and doc.get("source") == "symbolic" \
             and doc.get("inputs") == inputs_digest(model, demonstration, "symbolic"):
         return doc
     return None
 
 
-def checked_trials(model: TaskModel, demonstration: str) -> list[RecordedTrial]:
-    """The recorded trials, if every one was recorded in the scene the model's task builds
-    now (BadInput naming the file and the remedy otherwise)."""
-    path = model.data_path(demonstration)
+def checked_trials(model: TaskModel, demonstration: str, path: Path | None = None) -> list[RecordedTrial]:
+    """The recorded trials (of `path`: a file of people's sessions; default the task's
+    recording), if every one was recorded in the scene the model's task builds now (BadInput
+    naming the file and the remedy otherwise)."""
+    sessions = path is not None
+    path = model.data_path(demonstration) if path is None else path
     trials = load_trials(path)
     scene = model_scene(model)[:SCENE_STAMP]
     foreign = [t for t in trials if t.scene != scene]
     if foreign:
         stamps = sorted({t.scene or "none" for t in foreign})
+        remedy = (f"record them in task {model.task_name}'s own scene (testbed view --task {model.folder} --record "
+                  "DIR), or compile without them" if sessions else
+                  f"record them again (testbed task record {model.folder}), or learn from the symbolic "
+                  "demonstrator instead (`source` symbolic)")
         raise BadInput(path, Problem(
             "scene", f"trials recorded in the scene task {model.task_name} builds now ({scene}): nothing is "
-                     f"learned from another scene's; record them again (testbed task record {model.folder}), "
-                     f"or learn from the symbolic demonstrator instead (`source` symbolic)",
+                     f"learned from another scene's; {remedy}",
             f"{len(foreign)} of {len(trials)} trials recorded in scene {', '.join(stamps)}"))
     return trials
 
 
-def recorded_episodes(model: TaskModel, demonstration: str) -> list[list]:
-    """The episodes perception saw in the recorded trials (made in this scene: `checked_trials`)."""
+def recorded_episodes(model: TaskModel, demonstration: str, path: Path | None = None) -> list[list]:
+    """The episodes perception saw in the recorded trials (of `path`, a file of people's
+    sessions; default the task's recording), made in this scene: `checked_trials`."""
     encoder = model.encoder(demonstration)
-    return [track(encoder, t)[0] for t in checked_trials(model, demonstration)]
+    return [track(encoder, t)[0] for t in checked_trials(model, demonstration, path)]
 
 
 def compile_demonstration(model: TaskModel, name: str, source: str = "auto", force: bool = False,
-                          write: bool = True) -> tuple[CompileResult, dict]:
+                          write: bool = True, sessions: Path | None = None) -> tuple[CompileResult, dict]:
     """Compile one demonstration (unless its file is up to date and not `force`d): the result
-    and the compiled document. `write=False` keeps it in memory (the file is left as it is)."""
+    and the compiled document. `write=False` keeps it in memory (the file is left as it is).
+    `sessions`: a file of people's sessions (`recorded.sessions_file` of a `--record` folder),
+    whose episodes are learned from beside the source's; the compiled file names it, and stays
+    current only while it is unchanged."""
     src = resolve_source(model, name, source)
-    digest = inputs_digest(model, name, src)
+    if sessions is not None:
+        sessions = Path(sessions).resolve()
+    digest = inputs_digest(model, name, src, sessions)
     path = compiled_path(model, name)
     mdp_path = path.with_name(f"{name}.mdp.json")
     doc = read_compiled(path)
     if not force and doc is not None and doc.get("inputs") == digest:
         return CompileResult(model.name, name, path, mdp_path if mdp_path.exists() else None, False, doc["source"],
-                             doc["trials"], digest, tuple(doc["differences"])), doc
+                             doc["trials"], digest, tuple(doc["differences"]),
+                             sessions=(doc.get("sessions") or {}).get("trials", 0)), doc
     demo = model.demonstration(name)
     s = model.settings
     eps = (recorded_episodes(model, name) if src == "recorded"
            else demonstrate(demo.script, s.trials, seed=s.seed, sampling=s.sampling))
+    people = recorded_episodes(model, name, sessions) if sessions is not None else []
+    eps = list(eps) + people
     kwargs = dict(gamma=s.gamma, l1_penalty=s.l1_penalty, threshold=s.threshold, rule=s.rule)
     irl, freq = learn(demo.task, eps, "irl", **kwargs), learn(demo.task, eps, "frequency", **kwargs)
     task = demo.task
@@ -216,6 +238,8 @@ def compile_demonstration(model: TaskModel, name: str, source: str = "auto", for
                    for i, (st, d) in enumerate(zip(task.states, task.depths()))],
         "differences": list(differences),
     }
+    if sessions is not None:
+        doc["sessions"] = {"file": str(sessions), "trials": len(people)}
     written_mdp = None
     if write:
         try:
@@ -231,7 +255,8 @@ def compile_demonstration(model: TaskModel, name: str, source: str = "auto", for
                 written_mdp = mdp_path
         except OSError:
             write = False  # a folder we may not write (an installed package): the model lives in memory
-    return CompileResult(model.name, name, path, written_mdp, True, src, len(eps), digest, differences, write), doc
+    return CompileResult(model.name, name, path, written_mdp, True, src, len(eps), digest, differences, write,
+                         len(people)), doc
 
 
 _CACHE: dict[tuple, LearnedPolicy] = {}

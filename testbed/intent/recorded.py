@@ -31,14 +31,22 @@ class RecordedTrial:
     scene: str | None = None  # the scene it was recorded in (`tasks.digest.scene_digest`, 16 hex digits)
 
 
+def sessions_file(folder: Path, model: str, demonstration: str) -> Path:
+    """Where a `--record` folder keeps the people's sessions of one model's demonstration, in
+    the recorder's line format, plain JSON lines (`app/session_recorder.py`)."""
+    return Path(folder) / "demonstrations" / model / f"{demonstration}.jsonl"
+
+
 def load_trials(path: Path) -> list[RecordedTrial]:
-    """The recorded trials in a file (BadInput naming the file and line if malformed)."""
+    """The recorded trials in a file, gzipped (`task record`) or plain (a folder of sessions):
+    BadInput naming the file and line if malformed."""
     path = Path(path)
     if not path.exists():
         raise BadInput(path, Problem("", "recorded demonstrations (testbed task record)", "no file"))
     out = []
+    opener = gzip.open if path.suffix == ".gz" else open
     try:
-        with gzip.open(path, "rt") as f:
+        with opener(path, "rt") as f:
             for n, line in enumerate(f, 1):
                 if not line.strip():
                     continue
@@ -49,8 +57,9 @@ def load_trials(path: Path) -> list[RecordedTrial]:
                                              d.get("scene")))
                 except (KeyError, TypeError, ValueError) as err:
                     raise BadInput(f"{path}:{n}", Problem("", "one recorded trial as JSON", repr(err))) from None
-    except (OSError, EOFError) as err:  # a truncated or non-gzip file
-        raise BadInput(path, Problem("", "a gzip file of JSON lines", repr(err))) from None
+    except (OSError, EOFError, UnicodeDecodeError) as err:  # a truncated or non-gzip file
+        raise BadInput(path, Problem("", "a gzip file of JSON lines" if opener is gzip.open else "a file of JSON lines",
+                                     repr(err))) from None
     return sorted(out, key=lambda t: t.trial)
 
 

@@ -55,13 +55,16 @@ def _meshes(urdf: Path) -> list[Path]:
     return [f for f in (urdf.parent / n for n in names) if f.is_file()]
 
 
-def compile_digest(files: list[Path], recording: Path | None, source: str, scene: str) -> str:
+def compile_digest(files: list[Path], recording: Path | None, source: str, scene: str,
+                   sessions: Path | None = None) -> str:
     """The inputs of one compiled model: the task files that declare it (and those they
     include), the scene they build (`scene_digest`: a changed model file changes it), the
-    recording it learned from, how it learned."""
+    recording it learned from, the people's sessions mixed in (if any), how it learned."""
     h = hashlib.sha256(f"compiler {COMPILER_VERSION} source {source} scene {scene}".encode())
     for f in files:
         h.update(Path(f).read_bytes())
     if recording is not None and recording.exists():
         h.update(recording.read_bytes())
+    if sessions is not None:
+        h.update(b"sessions " + (sessions.read_bytes() if sessions.exists() else b"none"))
     return h.hexdigest()

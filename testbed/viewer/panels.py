@@ -60,6 +60,8 @@ class StatusPanel(Panel):
                 f"{'playing' if s.playing else 'paused'} × {s.speed:g}")
         if s.activity:
             line += f"  \n{s.activity}"
+        if s.latency:
+            line += f"  \n{s.latency}"
         if line != self._last:
             self._text.content = line
             self._last, self._sent_at = line, now

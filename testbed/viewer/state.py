@@ -7,6 +7,7 @@ queue that the app's loop drains; nothing in a browser callback touches the worl
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -37,6 +38,7 @@ class StatusView:
     playing: bool
     speed: float
     activity: str = ""  # what the human (robot, bear) is doing
+    latency: str = ""  # p50/p95 of input to motion and frame to suggestion (app/latency.py)
 
 
 @dataclass(frozen=True)
@@ -57,6 +59,8 @@ class ViewState:
 @dataclass(frozen=True)
 class Command:
     client_id: int | None = field(default=None, kw_only=True)  # the browser that sent it
+    # when the server received it (time.perf_counter): what input latency is measured from
+    received: float = field(default_factory=time.perf_counter, kw_only=True, compare=False)
 
 
 @dataclass(frozen=True)
