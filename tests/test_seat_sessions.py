@@ -161,3 +161,27 @@ def test_a_record_folder_that_cannot_be_written_is_refused_before_serving(tmp_pa
                           "--steps", "10", "--record", str(taken)], capture_output=True, text=True, timeout=120)
     assert out.returncode == 2, out.stderr
     assert str(taken) in out.stderr and "--record" in out.stderr and "serving" not in out.stderr
+
+
+def test_the_latency_meter_times_hand_inputs_to_the_next_step_and_frames_to_their_publication():
+    from testbed.viewer.state import MoveHand, Play
+
+    meter = LatencyMeter()
+    move = MoveHand(delta=(0.02, 0, 0, 0, 0, 0), received=0.0)
+    meter.command(move, step_count=10, refused=None)
+    meter.command(MoveHand(delta=(1, 0, 0, 0, 0, 0), received=0.0), step_count=10, refused="out of reach")
+    meter.command(Play(received=0.0), step_count=10, refused=None)  # not a hand input
+    meter.stepped(10)  # the step the command came in: not yet moved
+    assert meter.summary()["input_to_motion"] == {"n": 0}
+    meter.stepped(11)
+    motion = meter.summary()["input_to_motion"]
+    assert motion["n"] == 1 and motion["p50_ms"] > 0  # measured from `received`, on perf_counter's clock
+    meter.published()
+    assert meter.summary()["frame_to_suggestion"] == {"n": 0}  # no frame since
+    import time
+
+    meter.frame(time.perf_counter() - 0.05)
+    meter.published()
+    frame = meter.summary()["frame_to_suggestion"]
+    assert frame["n"] == 1 and frame["p50_ms"] >= 50
+    assert "input→motion" in meter.line() and "frame→suggestion" in meter.line()

@@ -294,7 +294,7 @@ def _seat_plan() -> dict:
         return plan
 
 
-def test_a_person_in_the_seat_stacks_cubes_with_keys_and_clicks_and_a_watcher_is_refused():
+def test_a_person_in_the_seat_stacks_cubes_with_keys_and_clicks_and_a_watcher_is_refused(tmp_path):
     """The issue's person, in a real headless Chromium: opens the `seat:` address that
     `testbed view` printed, takes the seat, and does cube stacking's first two steps with clicks
     on the canvas (where the viewer's fixed initial camera shows each cube) and keys alone: F to
@@ -351,7 +351,7 @@ def test_a_person_in_the_seat_stacks_cubes_with_keys_and_clicks_and_a_watcher_is
 
     # a fifth of real time: a browser on a loaded 2-core machine takes seconds between keys,
     # and an open hand still for 1.2 s of the scene's time after work would be a stop
-    with serving("view", "--task", "cube_stacking", "--steps", "2000000", "--speed", "0.2",
+    with serving("view", "--task", "cube_stacking", "--steps", "2000000", "--speed", "0.2", "--record", str(tmp_path),
                  seat=True) as (url, seat), \
             sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=CHROMIUM, args=FLAGS, headless=True)
@@ -396,6 +396,29 @@ def test_a_person_in_the_seat_stacks_cubes_with_keys_and_clicks_and_a_watcher_is
                     time.sleep(0.05)
                 seen.append(suggestion(person))
                 assert wait_for(person, "palm still")
+            # README's picture of a person's session: TESTBED_SEAT_SCREENSHOT=docs/seat_session.png
+            person.screenshot(path=os.environ.get("TESTBED_SEAT_SCREENSHOT") or str(tmp_path / "seat.png"))
+            person.keyboard.press("h")  # hand back: the session ends
+            deadline = time.time() + 30
+            while "a person drives the hand" in seat_status(person) and time.time() < deadline:
+                time.sleep(0.2)
         finally:
             browser.close()
     assert seen == [("place the green cube", False), ("remove the red cube", True)], (seen, log)
+    # the session, as the server recorded it: the person's clicks and keys, what perception and the model made of them
+    [path] = list((tmp_path / "sessions").glob("cube_stacking-*.jsonl"))
+    events = [json.loads(line) for line in path.read_text().splitlines()]
+    inputs = [e["input"] for e in events if e["event"] == "input"]
+    assert inputs[0] == "TakeSeat" and inputs[-1] == "HandBack", inputs
+    assert inputs.count("PointHand") == 6 and "MoveHand" in inputs, inputs  # the clicks and the keys
+    shapes = [e["fields"]["gesture"] for e in events if e["event"] == "input" and e["input"] == "ShapeHand"]
+    assert shapes == ["Grip", "Empty", "Grip", "Empty"]
+    steps = [e["action"] for e in events if e["event"] == "step"]
+    # a person's pause of 1.2 s of the scene with the open hand still reads as a stop (README: a
+    # person in the seat), and this browser is slow between keys: stops may come between the steps
+    assert [a for a in steps if a != "stop"] == ["place blue", "place red"], steps
+    shown = [(e["text"], e["correction"]) for e in events if e["event"] == "suggestion"]
+    assert ("place the green cube", False) in shown and ("remove the red cube", True) in shown, shown
+    end = events[-1]
+    assert end["event"] == "end" and end["reason"] == "handed back" and end["latency"]["input_to_motion"]["n"] > 0
+    assert [d["written"] for d in end["demonstrations"]] == [False]  # two steps of the plan: no demonstration

@@ -88,11 +88,14 @@ class Agent:
         """The app is closing: finish what is open."""
 
 
-def step_world(world: World, agents: list[Agent]) -> CameraFrame | None:
-    """One physics step; when the camera is due, render and hand the frame to every agent."""
+def step_world(world: World, agents: list[Agent], before_frame=None) -> CameraFrame | None:
+    """One physics step; when the camera is due, render and hand the frame to every agent
+    (`before_frame()` first, if given: the live app shows the scene before perception's turn)."""
     world.step()
     if not world.camera.due(world.time):
         return None
+    if before_frame is not None:
+        before_frame()
     frame = world.render()
     for agent in agents:
         agent.on_frame(frame)
@@ -175,13 +178,32 @@ class App:
     # ------------------------------------------------------------------ the loop
 
     def run(self, max_steps: int | None = None, realtime: bool = True) -> None:
-        """Tick until interrupted, or until the world has stepped `max_steps` times."""
+        """Tick until interrupted, or until the world has stepped `max_steps` times.
+
+        In real time a tick comes every 1/LOOP_HZ seconds and advances the scene by the wall
+        time since the last one (at most a period: a loop that falls behind slows the scene
+        rather than jumping). A browser's command wakes the loop at once, and that tick
+        advances a whole period, so a person's key press shows in the hand without waiting out
+        the tick; the scene, a period ahead at most, gives it back over the next ticks."""
         period = 1.0 / LOOP_HZ
+        wait = getattr(self.viewer, "wait_for_command", None)
+        owed, last, woken = 0.0, time.perf_counter() - period, False
         while max_steps is None or self.world.step_count < max_steps:
             started = time.perf_counter()
-            self.tick(period)
-            if realtime:
-                time.sleep(max(0.0, period - (time.perf_counter() - started)))
+            if not realtime:
+                self.tick(period)
+                continue
+            owed, last = min(period, owed + started - last), started
+            advance = period if woken else max(0.0, owed)
+            owed -= advance
+            self.tick(advance)
+            remaining = period - (time.perf_counter() - started)
+            woken = False
+            if remaining > 0:
+                if wait is not None:
+                    woken = wait(remaining)
+                else:
+                    time.sleep(remaining)
 
     def tick(self, wall_seconds: float = 1.0 / LOOP_HZ) -> None:
         self._apply_commands()
@@ -203,7 +225,7 @@ class App:
                 self._remainder = 0.0
                 return
             started = time.perf_counter()
-            frame = step_world(world, self.agents)
+            frame = step_world(world, self.agents, self._publish)
             self.latency.stepped(world.step_count)
             if frame is not None:
                 self.latency.frame(started)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import signal
 import sys
 from pathlib import Path
 
@@ -94,6 +95,10 @@ def recording_for(args: argparse.Namespace, agents: list) -> tuple[list, object]
     return agents + [SessionRecorder(args.record, perception, intent, meter)], meter
 
 
+def _interrupt(signum, frame) -> None:
+    raise KeyboardInterrupt
+
+
 def serve(args: argparse.Namespace, app, viewer) -> int:
     """Print where to look, tick until interrupted (or --steps), then say what happened."""
     app.speed = args.speed
@@ -105,6 +110,7 @@ def serve(args: argparse.Namespace, app, viewer) -> int:
     if args.host not in ("127.0.0.1", "localhost", "::1"):
         print(f"testbed: listening on {args.host}: any machine that can reach this one can watch"
               + ("" if args.read_only else " and drive the scene"), file=sys.stderr, flush=True)
+    signal.signal(signal.SIGTERM, _interrupt)  # a polite kill ends as Ctrl-C does: sessions closed, summary said
     try:
         app.run(max_steps=args.steps)
     except KeyboardInterrupt:

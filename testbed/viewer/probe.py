@@ -25,6 +25,7 @@ class ProbeRecord:
     nodes: set[str] = field(default_factory=set)
     positions: dict[str, tuple] = field(default_factory=dict)
     orientations: dict[str, tuple] = field(default_factory=dict)
+    moved_at: dict[str, float] = field(default_factory=dict)  # node -> when its last pose arrived (perf_counter)
     messages: int = 0
     pose_updates: int = 0  # position or orientation messages for a scene node
     bytes: int = 0
@@ -98,6 +99,7 @@ class ViserProbe:
     def _decode(self, raw: bytes) -> None:
         size = int.from_bytes(raw[0:8], "little")
         compressed = int.from_bytes(raw[8:16], "little")
+        arrived = time.perf_counter()
         inner = self._zstd.decompress(raw[16:16 + compressed], max_output_size=size)
         payload = msgspec.msgpack.decode(inner)
         with self._lock:
@@ -128,14 +130,16 @@ class ViserProbe:
                     if key == "position":
                         rec.positions[name] = tuple(value)
                         rec.pose_updates += 1
+                        rec.moved_at[name] = arrived
                     elif key == "wxyz":
                         rec.orientations[name] = tuple(value)
                         rec.pose_updates += 1
+                        rec.moved_at[name] = arrived
 
     def snapshot(self) -> ProbeRecord:
         with self._lock:
             r = self.record
-            return ProbeRecord(set(r.nodes), dict(r.positions), dict(r.orientations), r.messages,
+            return ProbeRecord(set(r.nodes), dict(r.positions), dict(r.orientations), dict(r.moved_at), r.messages,
                                r.pose_updates, r.bytes, dict(r.types), dict(r.buttons), dict(r.commands),
                                list(r.notices))
 

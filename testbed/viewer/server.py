@@ -1,7 +1,9 @@
 """The viser server: the mirrored scene, the panels, the controls, many browsers at once.
 
-One thread pushes at PUSH_HZ: the latest `ViewState`'s changed link poses (inside
-`server.atomic()`, then a flush) and each panel's update. Browser callbacks only validate and
+One thread pushes each `ViewState` as soon as the loop publishes it (at most PUSH_HZ times a
+second; the loop publishes once a tick): its changed link poses (inside `server.atomic()`,
+then a flush) and each panel's update. Waking on the publish, not on a clock of its own, spares a
+person's key press up to a push period on its way to the browsers. Browser callbacks only validate and
 enqueue `Command`s; the app's loop drains the queue. A refused command is a notification in
 the browser that sent it. Binds 127.0.0.1 unless told otherwise.
 
@@ -101,6 +103,8 @@ class Viewer:
 
             self.add_panel(SeatControls(self))
             self.server.on_client_disconnect(self._client_left)
+        self._published = threading.Event()
+        self._command_came = threading.Event()
         self._thread = threading.Thread(target=self._push_loop, name="viewer-push", daemon=True)
         self._thread.start()
 
@@ -153,6 +157,7 @@ class Viewer:
         """Hand the viewer the latest state; the push thread sends what changed."""
         self._state = state
         self._taken = False
+        self._published.set()
 
     def notify(self, client_id: int | None, title: str, body: str) -> None:
         clients = self.server.get_clients()
@@ -174,22 +179,23 @@ class Viewer:
 
     def _push_loop(self) -> None:
         period = 1.0 / PUSH_HZ
-        next_time = time.perf_counter()
+        pushed_at = -period
         last = None
         while self._running:
+            self._published.wait(timeout=period)
+            self._published.clear()
+            time.sleep(max(0.0, pushed_at + period - time.perf_counter()))
             state = self._state
             self._taken = True
             if state is not None and state is not last:
                 last = state
+                pushed_at = time.perf_counter()
                 with self._lock:
                     if self.mirror is not None:
                         self.mirror.update(state.snapshot, state.appearance)
                     for panel in self.panels:
                         panel.update(state)
                 self.push_count += 1
-            next_time += period
-            time.sleep(max(0.0, next_time - time.perf_counter()))
-            next_time = max(next_time, time.perf_counter() - period)
 
     # ------------------------------------------------------------------ controls
 
@@ -278,8 +284,15 @@ class Viewer:
 
     def _put(self, command: Command) -> None:
         self.commands.put(command)
+        self._command_came.set()
+
+    def wait_for_command(self, timeout: float) -> bool:
+        """Sleep up to `timeout` seconds, waking as soon as a browser's command is queued (the
+        loop then ticks at once: a key press does not wait out the tick)."""
+        return self._command_came.wait(timeout)
 
     def drain(self) -> list[Command]:
+        self._command_came.clear()
         out = []
         while True:
             try:
