@@ -421,4 +421,6 @@ def test_a_person_in_the_seat_stacks_cubes_with_keys_and_clicks_and_a_watcher_is
     assert ("place the green cube", False) in shown and ("remove the red cube", True) in shown, shown
     end = events[-1]
     assert end["event"] == "end" and end["reason"] == "handed back" and end["latency"]["input_to_motion"]["n"] > 0
+    echo = end["latency"]["input_to_browser"]  # the page's own echo of the states that showed each move
+    assert echo["n"] > 0 and 0 < echo["p50_ms"] <= echo["p95_ms"], end["latency"]
     assert [d["written"] for d in end["demonstrations"]] == [False]  # two steps of the plan: no demonstration

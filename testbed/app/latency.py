@@ -8,9 +8,13 @@ Measured on the server's clock (`time.perf_counter`), in the loop itself:
   published what the agents made of it (perception's reading, the tracker's step, the
   suggestion).
 
-Input to a browser showing the change is a client's figure (the round trip through the
-websocket and the page): `tools/bench/bench_seat_latency.py` measures it with watching
-browsers. p50 and p95 go on the status panel and, per session, into the session file.
+- **input to browser**: the round trip from the viewer receiving a hand command to the seat's
+  browser echoing the first state that shows its motion (`Viewer._ask_echo`: a request stamped
+  with the push's number follows the state down the websocket, and the page answers it once it
+  has read the state).
+
+p50 and p95 go on the status panel and, per session, into the session file.
+`tools/bench/bench_seat_latency.py` measures input to visible motion at ten watching clients.
 """
 
 from __future__ import annotations
@@ -54,6 +58,7 @@ class LatencyMeter:
     def __init__(self) -> None:
         self.input_to_motion = Series("input_to_motion")
         self.frame_to_suggestion = Series("frame_to_suggestion")
+        self.input_to_browser = Series("input_to_browser")
         self._pending: list[tuple[float, int]] = []  # (received, the step count when carried out)
         self._frame_at: float | None = None
 
@@ -62,18 +67,26 @@ class LatencyMeter:
         if refused is None and isinstance(command, HAND_INPUTS):
             self._pending.append((command.received, step_count))
 
-    def stepped(self, step_count: int) -> None:
-        """A physics step has ended: the inputs carried out before it have moved the hand."""
+    def stepped(self, step_count: int) -> list[float]:
+        """A physics step has ended: the inputs carried out before it have moved the hand
+        (their `received` times are returned: the next published state shows them)."""
         if not self._pending:
-            return
+            return []
         now = time.perf_counter()
-        waiting = []
+        waiting, moved = [], []
         for received, at_step in self._pending:
             if step_count > at_step:
                 self.input_to_motion.add(now - received, now)
+                moved.append(received)
             else:
                 waiting.append((received, at_step))
         self._pending = waiting
+        return moved
+
+    def echoed(self, round_trips) -> None:
+        """The seat's browser echoed states: (when, seconds) from an input to its echo."""
+        for at, seconds in round_trips:
+            self.input_to_browser.add(seconds, at)
 
     def frame(self, rendered_at: float) -> None:
         """A camera frame rendered at `rendered_at` went to the agents."""
@@ -88,12 +101,14 @@ class LatencyMeter:
             self._frame_at = None
 
     def summary(self, since: float | None = None) -> dict:
-        return {s.name: s.summary(since) for s in (self.input_to_motion, self.frame_to_suggestion)}
+        return {s.name: s.summary(since) for s in (self.input_to_motion, self.input_to_browser,
+                                                   self.frame_to_suggestion)}
 
     def line(self) -> str:
         """The status panel's line: p50 / p95 of each series measured so far."""
         parts = []
-        for label, s in (("input→motion", self.input_to_motion), ("frame→suggestion", self.frame_to_suggestion)):
+        for label, s in (("input→motion", self.input_to_motion), ("input→browser", self.input_to_browser),
+                         ("frame→suggestion", self.frame_to_suggestion)):
             d = s.summary()
             if d["n"]:
                 parts.append(f"{label} {d['p50_ms']:.0f}/{d['p95_ms']:.0f} ms")

@@ -133,6 +133,7 @@ class App:
         self.speed = 1.0
         self.stats = LoopStats()
         self.latency = latency or LatencyMeter()  # input to motion, frame to suggestion (app/latency.py)
+        self._shown: list[float] = []  # hand inputs moved since the last publish (their arrival times)
         self.frame: CameraFrame | None = None
         self.frame_seq = 0
         self.assist: RobotAssist | None = None
@@ -226,7 +227,9 @@ class App:
                 return
             started = time.perf_counter()
             frame = step_world(world, self.agents, self._publish)
-            self.latency.stepped(world.step_count)
+            moved = self.latency.stepped(world.step_count)
+            if self.viewer is not None:
+                self._shown.extend(moved)
             if frame is not None:
                 self.latency.frame(started)
                 self.frame = frame
@@ -360,6 +363,10 @@ class App:
         appearance = {(name, link): rgba for name, body in world.bodies.items()
                       for link, rgba in body.colour_overrides.items()}
         extras["seat"] = self._seat_view()
+        round_trips = getattr(self.viewer, "round_trips", None)
+        while round_trips:
+            self.latency.echoed([round_trips.popleft()])
+        echo, self._shown = tuple(self._shown), []
         self.viewer.publish(ViewState(
             snapshot=world.snapshot(),
             status=StatusView(world.task.name, world.step_count, world.time, self.stats.fps,
@@ -367,4 +374,4 @@ class App:
             camera=self.frame.rgb if self.frame is not None else None, camera_seq=self.frame_seq,
             suggestion=suggestion,
             assist=f"{self.assist.prop} to {self.assist.to}" if self.assist else None,
-            appearance=appearance, extras=extras))
+            appearance=appearance, extras=extras, echo=echo))

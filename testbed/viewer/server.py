@@ -20,6 +20,7 @@ import socket
 import sys
 import threading
 import time
+from collections import deque
 
 import viser
 
@@ -59,6 +60,7 @@ from testbed.viewer.state import (
 DRIVING = (MoveHand, PointHand, ShapeHand)
 
 PUSH_HZ = 30.0
+ECHO_TIMEOUT = 2.0  # seconds a browser may take to echo
 DEFAULT_HOST = "127.0.0.1"
 
 
@@ -104,6 +106,10 @@ class Viewer:
             self.add_panel(SeatControls(self))
             self.server.on_client_disconnect(self._client_left)
         self._published = threading.Event()
+        #: (when, seconds) of each echo: a hand input to the seat's browser answering a request
+        #: sent right after the state that shows it (the page reads its messages in order)
+        self.round_trips: deque[tuple[float, float]] = deque(maxlen=5000)
+        self._echoing = threading.Lock()
         self._command_came = threading.Event()
         self._thread = threading.Thread(target=self._push_loop, name="viewer-push", daemon=True)
         self._thread.start()
@@ -196,6 +202,32 @@ class Viewer:
                     for panel in self.panels:
                         panel.update(state)
                 self.push_count += 1
+                if state.echo:
+                    self._ask_echo(state.echo)
+
+    def _ask_echo(self, received: tuple[float, ...]) -> None:
+        """Ask the seat's holder to echo the state just pushed, on a thread of its own, one
+        echo at a time: a request stamped with the push's number goes after the state on the
+        same websocket (viser's localStorage read: the page answers it once it has read every
+        message before it), and each input's round trip is from its arrival at the server to
+        that answer. A client that does not answer (a headless probe) gives no figure."""
+        holder = self.seat.holder if self.seat is not None else None
+        client = self.server.get_clients().get(holder) if holder is not None else None
+        if client is None or not self._echoing.acquire(blocking=False):
+            return
+        stamp = f"testbed-echo-{self.push_count}"
+
+        def echo() -> None:
+            try:
+                client.local_storage.get_item(stamp, timeout=ECHO_TIMEOUT)
+                now = time.perf_counter()
+                self.round_trips.extend((now, now - t) for t in received)
+            except Exception:  # noqa: BLE001 - gone, or no answer: no figure, nothing else changes
+                pass
+            finally:
+                self._echoing.release()
+
+        threading.Thread(target=echo, name="viewer-echo", daemon=True).start()
 
     # ------------------------------------------------------------------ controls
 

@@ -51,6 +51,9 @@ class ViewState:
     assist: str | None = None  # a robot assist waiting for approval
     appearance: dict[tuple[str, str], tuple] = field(default_factory=dict)  # (body, link) -> rgba
     extras: dict[str, Any] = field(default_factory=dict)  # data for panels that later layers add
+    # when the hand inputs this state first shows the motion of were received (perf_counter):
+    # the viewer asks the seat's browser to echo the state, and times the round trip
+    echo: tuple[float, ...] = ()
 
 
 # --------------------------------------------------------------------------- commands
