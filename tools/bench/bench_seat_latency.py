@@ -11,7 +11,12 @@ pose of the palm arriving at that client (both on this machine's monotonic clock
 server's own figures (input to motion, frame to suggestion: `app/latency.py`) come from its
 `--json` summary.
 
-    python tools/bench/bench_seat_latency.py [--presses 30] [--watchers 10]
+With `--browser` the holder is a real headless Chromium on the `seat:` address pressing the
+keys: the watchers still time the palm's first pose, and the holder's own figure is the
+server's echo (`input_to_browser`: the round trip from a press's arrival to the page answering
+a request sent right after the state that shows it).
+
+    python tools/bench/bench_seat_latency.py [--presses 30] [--watchers 10] [--browser]
 """
 
 from __future__ import annotations
@@ -85,6 +90,75 @@ def press_round(holder: ViserProbe, watchers: list[ViserProbe], palm: str, press
             "holder_ms": sorted(round(v * 1e3, 1) for v in held)}
 
 
+FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
+         "--disable-component-update", "--disable-sync"]
+
+
+class BrowserHolder:
+    """The seat's holder as a real page: takes the seat and presses keys in headless Chromium;
+    a probe on the seat's own websocket path is not needed (the page is the holder)."""
+
+    def __init__(self, seat: str):
+        import shutil
+
+        from playwright.sync_api import sync_playwright
+
+        self._pw = sync_playwright().start()
+        self._browser = self._pw.chromium.launch(executable_path=shutil.which("chromium") or "/usr/bin/chromium",
+                                                 args=FLAGS, headless=True)
+        self.page = self._browser.new_page(viewport={"width": 960, "height": 640})
+        self.page.goto(seat)
+        self.page.wait_for_selector("#suggestion", timeout=120_000)
+        self.page.get_by_role("button", name="Take the seat").click()
+
+    def press(self, key: str) -> None:
+        self.page.keyboard.press(key)
+
+    def close(self) -> None:
+        self._browser.close()
+        self._pw.stop()
+
+
+def browser_round(holder: BrowserHolder, watchers: list[ViserProbe], palm: str, presses: int) -> dict:
+    """`presses` presses of J and L in turn by the page; each watcher's time to see the palm move."""
+    watched, missed = [], 0
+    for k in range(presses):
+        end = time.perf_counter() + 10
+        while time.perf_counter() < end and time.perf_counter() - watchers[0].snapshot().moved_at.get(palm, 0) < STILL:
+            time.sleep(0.02)
+        sent = time.perf_counter()
+        holder.press("j" if k % 2 == 0 else "l")
+        for client in watchers:
+            if client.wait_for(lambda r: r.moved_at.get(palm, 0) > sent, timeout=TIMEOUT):
+                watched.append(client.snapshot().moved_at[palm] - sent)
+            else:
+                missed += 1
+    return {"watchers": summary(watched), "missed": missed}
+
+
+def run_browser(task: str, presses: int, watchers: int) -> dict:
+    proc, url, seat = start_server(task)
+    probes: list[ViserProbe] = []
+    holder = None
+    try:
+        probes = [ViserProbe(url) for _ in range(watchers)]
+        palm = "/scene/hand_right/palm"
+        if not all(p.wait_for(lambda r: palm in r.nodes, timeout=120) for p in probes):
+            raise RuntimeError("a watcher did not load the scene")
+        holder = BrowserHolder(seat)
+        time.sleep(2.0)
+        rounds = browser_round(holder, probes, palm, presses)
+    finally:
+        if holder is not None:
+            holder.close()
+        for p in probes:
+            p.close()
+        server = stop_server(proc)
+    return {"benchmark": "seat_latency", "holder": "headless chromium", "machine": describe_machine(), "task": task,
+            "presses": presses, "watchers": watchers, "input_to_watchers": rounds, "server": server.get("latency"),
+            "goal": "input to visible motion p95 < 100 ms with ten watchers"}
+
+
 def run(task: str, presses: int, watchers: int) -> dict:
     proc, url, seat = start_server(task)
     path = seat.split("websocket=", 1)[1]
@@ -124,8 +198,11 @@ def main() -> None:
     p.add_argument("--task", default="cube_stacking")
     p.add_argument("--presses", type=int, default=30)
     p.add_argument("--watchers", type=int, default=10)
+    p.add_argument("--browser", action="store_true", help="the holder is a headless Chromium pressing the keys")
     args = p.parse_args()
-    print(json.dumps(run(args.task, args.presses, args.watchers), indent=2), flush=True)
+    bench = run_browser if args.browser else run
+    print(json.dumps(bench(args.task, args.presses, max(1, args.watchers) if args.browser else args.watchers),
+                     indent=2), flush=True)
 
 
 if __name__ == "__main__":
