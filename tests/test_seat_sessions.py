@@ -15,6 +15,7 @@ from testbed.app.latency import LatencyMeter
 from testbed.app.loop import App
 from testbed.app.perception_agent import PerceptionAgent
 from testbed.app.session_recorder import SessionRecorder
+from testbed.batch.code_digest import code_digest
 from testbed.errors import BadInput
 from testbed.intent.compiled import compile_demonstration, current, inputs_digest, read_compiled, compiled_path
 from testbed.intent.recorded import load_trials, sessions_file, track
@@ -35,7 +36,7 @@ def recording_app(folder):
     perception = PerceptionAgent()
     intent = IntentAgent(perception, "irl")
     meter = LatencyMeter()
-    recorder = SessionRecorder(folder, perception, intent, meter)
+    recorder = SessionRecorder(folder, perception, intent, meter, code_digest())
     app = App("cube_stacking", seed=3, agents=[perception, intent, recorder], latency=meter)
     return app, recorder
 
@@ -67,6 +68,7 @@ def test_a_session_records_inputs_readings_steps_suggestions_and_latency(plan_se
     assert kinds[0] == "start" and kinds[-1] == "end"
     start, end = log[0], log[-1]
     assert start["task"] == "cube_stacking" and start["seed"] == 3 and len(start["scene"]) == 16
+    assert start["code"] == code_digest()
     inputs = [e for e in log if e["event"] == "input"]
     assert inputs[0]["input"] == "TakeSeat" and inputs[-1]["input"] == "HandBack"
     moves = [e for e in inputs if e["input"] == "MoveHand"]

@@ -33,7 +33,7 @@ WINDOW = 5000
 
 
 @dataclass
-class Series:
+class LatencySeries:
     """One latency's samples: (when taken, seconds), the latest WINDOW of them."""
 
     name: str
@@ -56,9 +56,9 @@ class LatencyMeter:
     """The app's two series; the app tells it what happened, in order."""
 
     def __init__(self) -> None:
-        self.input_to_motion = Series("input_to_motion")
-        self.frame_to_suggestion = Series("frame_to_suggestion")
-        self.input_to_browser = Series("input_to_browser")
+        self.input_to_motion = LatencySeries("input_to_motion")
+        self.frame_to_suggestion = LatencySeries("frame_to_suggestion")
+        self.input_to_browser = LatencySeries("input_to_browser")
         self._pending: list[tuple[float, int]] = []  # (received, the step count when carried out)
         self._frame_at: float | None = None
 

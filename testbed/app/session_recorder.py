@@ -5,8 +5,8 @@ a reset or a new task, the app closing). Everything goes to `DIR/sessions/<id>.j
 JSON event a line, flushed as it happens (an interrupt loses at most the line being written):
 
 - `start`: the task, its file, the seed, the scene (`tasks.digest.scene_digest`, 16 digits),
-  the code (`batch.code_digest`), the camera's rate, the wall-clock start, and each intention
-  model's state when the person sat down;
+  the code (`batch.code_digest`, which the command line gives), the camera's rate, the
+  wall-clock start, and each intention model's state when the person sat down;
 - `input`: each of the holder's commands as the app carried it out: its kind and fields, the
   simulated time, the wall-clock seconds since the start, and why it was refused, if it was;
 - `frame`: each camera frame's perception reading (`SceneReading.to_dict`);
@@ -37,7 +37,6 @@ from pathlib import Path
 
 from testbed.app.loop import Agent
 from testbed.app.readings import reading_from, reading_from_truth
-from testbed.batch.code_digest import code_digest
 from testbed.intent.recorded import RecordedTrial, sessions_file, track
 from testbed.intent.scene_reading import SceneReading
 from testbed.tasks.digest import scene_digest
@@ -94,8 +93,9 @@ class SessionRecorder(Agent):
 
     name = "session-recorder"
 
-    def __init__(self, folder: Path, perception, intent=None, latency=None):
+    def __init__(self, folder: Path, perception, intent=None, latency=None, code: str | None = None):
         self.folder = Path(folder)
+        self.code = code  # the digest of the code recording (`batch.code_digest`, given by the command line)
         self.perception, self.intent, self.latency = perception, intent, latency
         self.world = None
         self.session: _Open | None = None
@@ -177,7 +177,7 @@ class SessionRecorder(Agent):
             models[watch.fitted.model.name] = {"demonstration": watch.fitted.demonstration.name,
                                                "state": None if state is None else _state(task, state)}
         s.write("start", format=FORMAT, session=path.stem, task=world.task.name, task_file=str(world.task.path),
-                seed=world.seed, scene=scene_digest(world.task)[:SCENE_STAMP], code=code_digest(),
+                seed=world.seed, scene=scene_digest(world.task)[:SCENE_STAMP], code=self.code,
                 camera_hz=world.task.camera.rate_hz, started=datetime.now(timezone.utc).isoformat(),
                 t=round(world.time, 4), models=models)
         self.written.append(path)
@@ -217,7 +217,7 @@ class SessionRecorder(Agent):
         line = {"trial": trial, "seed": s.world.seed, "rate_hz": s.world.task.camera.rate_hz,
                 "scene": scene_digest(s.world.task)[:SCENE_STAMP],
                 "actions": [task.actions[step.action].name for step in steps],
-                "readings": [r.to_dict() for r in readings], "code": code_digest(), "session": s.path.stem}
+                "readings": [r.to_dict() for r in readings], "code": self.code, "session": s.path.stem}
         with path.open("a") as out:
             out.write(json.dumps(line, separators=(",", ":")) + "\n")
         return {**about, "written": True, "file": str(path), "trial": trial, "steps": len(steps)}

@@ -92,7 +92,9 @@ def recording_for(args: argparse.Namespace, agents: list) -> tuple[list, object]
     check_record(args)
     perception = next(a for a in agents if isinstance(a, PerceptionAgent))
     intent = next((a for a in agents if isinstance(a, IntentAgent)), None)
-    return agents + [SessionRecorder(args.record, perception, intent, meter)], meter
+    from testbed.batch.code_digest import code_digest
+
+    return agents + [SessionRecorder(args.record, perception, intent, meter, code_digest())], meter
 
 
 def _interrupt(signum, frame) -> None:
