@@ -230,6 +230,20 @@ def test_a_click_on_the_canvas_sends_the_palm_over_what_it_hits(served):
     assert goal[2] >= app.world.task.table.height + 0.12 - 1e-6
 
 
+def test_the_status_panel_shows_the_latency_of_the_persons_inputs(served):
+    app, viewer, probe = served
+    guest = probe(viewer.seat.path)
+    _tick(app, 0.3)
+    guest.click("Take the seat")
+    _tick(app, 0.3)
+    assert not any("input→motion" in t for t in guest.snapshot().texts.values())  # nothing measured yet
+    guest.trigger("Hand: up")
+    _tick(app, 0.5)
+    assert app.latency.summary()["input_to_motion"]["n"] == 1
+    assert guest.wait_for(lambda r: any("latency p50/p95: input→motion" in t for t in r.texts.values()), timeout=5), \
+        guest.snapshot().texts
+
+
 def test_every_start_prints_a_new_seat_address_and_read_only_none():
     def first_lines(*args) -> list[str]:
         proc = subprocess.Popen([sys.executable, "-m", "testbed.cli", "view", "--task", "cube_stacking", "--port", "0",

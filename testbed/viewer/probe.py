@@ -33,6 +33,7 @@ class ProbeRecord:
     buttons: dict[str, str] = field(default_factory=dict)  # label -> uuid
     commands: dict[str, str] = field(default_factory=dict)  # label -> uuid
     notices: list[tuple[str, str]] = field(default_factory=list)  # (title, body)
+    texts: dict[str, str] = field(default_factory=dict)  # markdown element uuid -> its content now
 
 
 class ViserProbe:
@@ -114,6 +115,11 @@ class ViserProbe:
                     rec.buttons[props.get("label")] = message["uuid"]
                 elif kind == "RegisterCommandMessage":
                     rec.commands[props.get("label")] = message["uuid"]
+                elif kind == "GuiMarkdownMessage":  # viser sends markdown as `_markdown`
+                    rec.texts[message["uuid"]] = str(props.get("_markdown", ""))
+                elif kind == "GuiUpdateMessage" and "_markdown" in (message.get("updates") or {}):
+                    if message["uuid"] in rec.texts:
+                        rec.texts[message["uuid"]] = str(message["updates"]["_markdown"])
                 elif kind == "NotificationShowMessage":
                     rec.notices.append((str(props.get("title", message.get("title", ""))),
                                         str(props.get("body", message.get("body", "")))))
@@ -141,7 +147,7 @@ class ViserProbe:
             r = self.record
             return ProbeRecord(set(r.nodes), dict(r.positions), dict(r.orientations), dict(r.moved_at), r.messages,
                                r.pose_updates, r.bytes, dict(r.types), dict(r.buttons), dict(r.commands),
-                               list(r.notices))
+                               list(r.notices), dict(r.texts))
 
     def wait_for(self, condition, timeout: float = 10.0) -> bool:
         end = time.perf_counter() + timeout
