@@ -212,12 +212,18 @@ def test_one_holder_at_a_time_and_a_browser_that_leaves_hands_back(served):
     assert app.seated
 
 
-def test_a_click_on_the_canvas_sends_the_palm_over_what_it_hits(served):
-    app, viewer, probe = served
+def seated(app, viewer, probe) -> ViserProbe:
+    """A browser on the seat's address that has taken the seat."""
     guest = probe(viewer.seat.path)
     _tick(app, 0.3)
     guest.click("Take the seat")
     _tick(app, 0.3)
+    return guest
+
+
+def test_a_click_on_the_canvas_sends_the_palm_over_what_it_hits(served):
+    app, viewer, probe = served
+    guest = seated(app, viewer, probe)
     cube = app.world.props["cube_green"]
     top = np.array(cube.pose().position) + [0, 0, 0.1]
     guest.click_scene(top + [0, 0, 1.0], (0, 0, -1))  # straight down onto the cube
@@ -232,10 +238,7 @@ def test_a_click_on_the_canvas_sends_the_palm_over_what_it_hits(served):
 
 def test_the_status_panel_shows_the_latency_of_the_persons_inputs(served):
     app, viewer, probe = served
-    guest = probe(viewer.seat.path)
-    _tick(app, 0.3)
-    guest.click("Take the seat")
-    _tick(app, 0.3)
+    guest = seated(app, viewer, probe)
     assert not any("input→motion" in t for t in guest.snapshot().texts.values())  # nothing measured yet
     guest.trigger("Hand: up")
     _tick(app, 0.5)

@@ -30,6 +30,8 @@ from testbed.viewer.state import Command, MoveHand, PointHand, ShapeHand
 HAND_INPUTS = (MoveHand, PointHand, ShapeHand)
 #: Samples kept per series (the status panel's p50/p95 are over these).
 WINDOW = 5000
+#: How often the status panel's line is worked out again (seconds).
+LINE_SECONDS = 0.5
 
 
 @dataclass
@@ -61,6 +63,8 @@ class LatencyMeter:
         self.input_to_browser = LatencySeries("input_to_browser")
         self._pending: list[tuple[float, int]] = []  # (received, the step count when carried out)
         self._frame_at: float | None = None
+        self._line: str | None = None
+        self._line_at = 0.0
 
     def command(self, command: Command, step_count: int, refused: str | None) -> None:
         """A command the app carried out (or refused: not measured)."""
@@ -105,7 +109,15 @@ class LatencyMeter:
                                                    self.frame_to_suggestion)}
 
     def line(self) -> str:
-        """The status panel's line: p50 / p95 of each series measured so far."""
+        """The status panel's line: p50 / p95 of each series measured so far, worked out again
+        at most every LINE_SECONDS (the loop asks at every publish)."""
+        now = time.perf_counter()
+        if self._line is not None and now - self._line_at < LINE_SECONDS:
+            return self._line
+        self._line, self._line_at = self._line_text(), now
+        return self._line
+
+    def _line_text(self) -> str:
         parts = []
         for label, s in (("input→motion", self.input_to_motion), ("input→browser", self.input_to_browser),
                          ("frame→suggestion", self.frame_to_suggestion)):
