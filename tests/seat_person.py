@@ -3,10 +3,8 @@ F, gestures), each carried out by the app's loop ticking at 30 Hz until the hand
 
 from __future__ import annotations
 
-import numpy as np
-
 from testbed.contract.snapshot import Pose
-from testbed.viewer.state import MoveHand, ShapeHand, TakeSeat
+from testbed.viewer.state import MoveHand, RestHand, ShapeHand, TakeSeat
 
 
 class Person:
@@ -33,13 +31,15 @@ class Person:
         self.app.apply(command)
         self.until_still(0.1)
 
-    def stack(self, colour: str, rest: float = 0.5) -> None:
-        """Over the cube, down 7 presses of F, Grip, up, over the stack, down onto it, open, up,
-        back to the resting pose, and `rest` seconds there (under 1.2 s: not a stop)."""
+    def stack(self, colour: str, rest: float = 0.5, think: float = 0.0) -> None:
+        """Over the cube, `think` seconds there with the open hand still (a person making up
+        their mind), down 7 presses of F, Grip, up, over the stack, down onto it, open, up,
+        back home (the rest key), and `rest` seconds there (under 1.2 s: not a stop)."""
         world = self.world
         cube = world.props[f"cube_{colour}"]
         over = world.human.approach(cube)
         self.send(MoveHand(goal=tuple(over)))
+        self.wait(think)
         for _ in range(7):
             self.app.apply(MoveHand(delta=(0, 0, -0.01, 0, 0, 0)))
         self.until_still()
@@ -52,5 +52,5 @@ class Person:
         self.send(MoveHand(goal=tuple(low)))
         self.send(ShapeHand("Empty"))
         self.send(MoveHand(goal=tuple(low + [0, 0, 0.1, 0, 0, 0])))
-        self.send(MoveHand(goal=(*world.task.human.rest[world.human.working_side], np.pi / 2, 0, 0)))
+        self.app.apply(RestHand())
         self.until_still(rest)

@@ -299,3 +299,41 @@ def test_a_moving_hand_with_repeated_frames_is_no_rest():
         tracker.feed(coffee_reading(3, t, hand=(x, 190.0)))
         t += 0.1
     assert tracker.steps == [Step(1, task.action_index("place cup"), 2)]
+
+
+def _person_session(stop_at_home: bool) -> StateTracker:
+    """The hand rests at home (150, 190) at the start, takes the cup and places it (1 -> 2 -> 3),
+    pauses 2 s with the open hand over the table at (110, 150), thinking, then goes back home
+    and rests 2 s there."""
+    tracker = StateTracker(coffee_encoder())
+    t = 0.0
+
+    def frames(number, n, hand):
+        nonlocal t
+        for k in range(n):
+            tracker.feed(coffee_reading(number, t, hand=hand(k)), stop_at_home=stop_at_home)
+            t += 0.1
+
+    frames(1, 10, lambda k: (150.0, 190.0))  # at home, before any work
+    frames(2, 8, lambda k: (150.0 - 5 * k, 190.0 - 5 * k))  # the cup taken, carried
+    frames(3, 20, lambda k: (110.0, 150.0))  # placed: the open hand still over the table, 2 s
+    frames(3, 8, lambda k: (110.0 + 5 * k, 150.0 + 5 * k))  # back home ...
+    frames(3, 20, lambda k: (150.0, 190.0))  # ... and still there, 2 s
+    return tracker
+
+
+def test_a_persons_pause_away_from_home_is_no_stop_and_the_hand_back_home_is():
+    """A person in the seat stops to think with the open hand over the table: with
+    `stop_at_home` that pause is no stop, and the hand brought back home and kept still is
+    (issue 21's session: a pause over the red cube was read as a stop between two steps). The
+    scripts' rule (any rest) takes the pause as the stop, and the rest at home as the same pause."""
+    task = COFFEE
+    work = task.run(["grasp cup", "place cup"])
+    stop = Step(2, task.stop, 2)
+    person = _person_session(stop_at_home=True)
+    assert person.home == pytest.approx((150.0, 190.0))
+    assert person.steps == [*work, stop]
+    assert person.step_times[2] >= 0.1 * (10 + 8 + 20 + 8) + 1.2 - 1e-9  # at home, not during the pause
+    scripted = _person_session(stop_at_home=False)
+    assert scripted.steps == [*work, stop]
+    assert scripted.step_times[2] < 0.1 * (10 + 8 + 20)  # during the pause

@@ -236,6 +236,25 @@ def test_a_click_on_the_canvas_sends_the_palm_over_what_it_hits(served):
     assert goal[2] >= app.world.task.table.height + 0.12 - 1e-6
 
 
+def test_the_rest_key_and_button_send_the_palm_home(served):
+    """P (and the Rest button): the palm back where the hand rests between actions, the task's
+    rest, palm down (kept still there, open and empty, it is the stop)."""
+    app, viewer, probe = served
+    guest = seated(app, viewer, probe)
+    home = app.world.human.rest_drive()
+    guest.trigger("Hand: forward")
+    _tick(app, 0.3)
+    assert not np.allclose(app.world.human.person.goal(), home, atol=1e-3)
+    guest.trigger("Hand: rest")
+    _tick(app, 0.3)
+    assert np.allclose(app.world.human.person.goal(), home, atol=1e-6)
+    guest.trigger("Hand: forward")
+    _tick(app, 0.3)
+    guest.click("Rest (P)")
+    _tick(app, 0.3)
+    assert np.allclose(app.world.human.person.goal(), home, atol=1e-6)
+
+
 def test_the_status_panel_shows_the_latency_of_the_persons_inputs(served):
     app, viewer, probe = served
     guest = seated(app, viewer, probe)

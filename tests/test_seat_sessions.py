@@ -43,14 +43,16 @@ def recording_app(folder):
 
 @pytest.fixture(scope="module")
 def plan_session(tmp_path_factory):
-    """A person stacks blue, green, red and rests (the stop), then hands back: recorded."""
+    """A person stacks blue, green, red and rests (the stop), then hands back: recorded. Over
+    the green cube they think for 2 s with the open hand still: a pause away from the hand's
+    home, which is no stop (the scripts' rule would take it for one)."""
     folder = tmp_path_factory.mktemp("sessions")
     app, recorder = recording_app(folder)
     try:
         person = Person(app)
         person.sit()
         for colour in ("blue", "green", "red"):
-            person.stack(colour, rest=0.5)
+            person.stack(colour, rest=0.5, think=2.0 if colour == "green" else 0.0)
         person.wait(2.0)  # an open, empty hand still for 1.2 s after the work: the stop
         app.apply(HandBack())
         truth = list(app.world.task_state().stack)
@@ -72,7 +74,8 @@ def test_a_session_records_inputs_readings_steps_suggestions_and_latency(plan_se
     inputs = [e for e in log if e["event"] == "input"]
     assert inputs[0]["input"] == "TakeSeat" and inputs[-1]["input"] == "HandBack"
     moves = [e for e in inputs if e["input"] == "MoveHand"]
-    assert len(moves) == 3 * 13 and all(e["refused"] is None for e in inputs)
+    rests = [e for e in inputs if e["input"] == "RestHand"]  # the rest key, after each cube
+    assert len(moves) == 3 * 12 and len(rests) == 3 and all(e["refused"] is None for e in inputs)
     assert [e["fields"]["gesture"] for e in inputs if e["input"] == "ShapeHand"] == ["Grip", "Empty"] * 3
     times = [e["t"] for e in inputs]
     assert times == sorted(times) and times[-1] > times[0] + 10  # simulated seconds, in order
@@ -92,7 +95,7 @@ def test_a_session_records_inputs_readings_steps_suggestions_and_latency(plan_se
     assert ("place the green cube", False) in shown and ("place the red cube", False) in shown
     assert not any(correction for _, correction in shown)  # the plan, followed: nothing to correct
     motion = end["latency"]["input_to_motion"]
-    assert motion["n"] == len(moves) + 6 and 0 < motion["p50_ms"] <= motion["p95_ms"]
+    assert motion["n"] == len(moves) + len(rests) + 6 and 0 < motion["p50_ms"] <= motion["p95_ms"]
     assert end["latency"]["frame_to_suggestion"]["n"] > 0
     assert end["reason"] == "handed back"
     assert end["demonstrations"] == [{"model": model.name, "demonstration": "blue_green_red", "written": True,
@@ -105,6 +108,7 @@ def test_the_session_compiles_with_the_recordings_into_a_model_with_the_same_sta
     model = models_of(load_task("cube_stacking"))[0]
     path = sessions_file(folder, model.name, "blue_green_red")
     [trial] = load_trials(path)  # task record's line format, read by the recordings' reader
+    assert trial.stop_at_home  # a person's: the pause over green is no stop when compiled either
     demo = model.demonstration("blue_green_red")
     steps, _ = track(model.encoder(demo.name), trial)
     assert steps == demo.task.run(PLAN) and list(trial.actions) == PLAN

@@ -414,9 +414,10 @@ def test_a_person_in_the_seat_stacks_cubes_with_keys_and_clicks_and_a_watcher_is
     shapes = [e["fields"]["gesture"] for e in events if e["event"] == "input" and e["input"] == "ShapeHand"]
     assert shapes == ["Grip", "Empty", "Grip", "Empty"]
     steps = [e["action"] for e in events if e["event"] == "step"]
-    # a person's pause of 1.2 s of the scene with the open hand still reads as a stop (README: a
-    # person in the seat), and this browser is slow between keys: stops may come between the steps
-    assert [a for a in steps if a != "stop"] == ["place blue", "place red"], steps
+    # this browser is slow between keys and leaves the open hand still over the red cube for
+    # seconds of the scene: a person's pause away from the hand's home, no stop (README: a person
+    # in the seat); back at the rest, the stop may come before the hand is handed back
+    assert steps in (["place blue", "place red"], ["place blue", "place red", "stop"]), steps
     shown = [(e["text"], e["correction"]) for e in events if e["event"] == "suggestion"]
     assert ("place the green cube", False) in shown and ("remove the red cube", True) in shown, shown
     end = events[-1]

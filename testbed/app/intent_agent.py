@@ -125,9 +125,10 @@ class IntentAgent(Agent):
         if self.noise is not None:
             reading = self.noise(reading)
         arm_busy = self._arm(reading.time)
+        person = self.world is not None and self.world.human.person is not None  # a person drives the hand
         for watch in self.watches:
             before = watch.tracker.state
-            steps = watch.tracker.feed(reading, arm_busy)
+            steps = watch.tracker.feed(reading, arm_busy, stop_at_home=person)
             if watch.tracker.state != before and before is not None:
                 watch.changed_at = reading.time
             self._tell(watch, before, steps, reading.time)

@@ -25,9 +25,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from testbed.viewer.state import Command, MoveHand, PointHand, ShapeHand
+from testbed.viewer.state import Command, MoveHand, PointHand, RestHand, ShapeHand
 
-HAND_INPUTS = (MoveHand, PointHand, ShapeHand)
+HAND_INPUTS = (MoveHand, PointHand, RestHand, ShapeHand)
 #: Samples kept per series (the status panel's p50/p95 are over these).
 WINDOW = 5000
 #: How often the status panel's line is worked out again (seconds).

@@ -31,6 +31,7 @@ from testbed.viewer.state import (
     Pause,
     Play,
     PointHand,
+    RestHand,
     RejectAssist,
     Reset,
     SeatView,
@@ -327,6 +328,8 @@ class App:
             self.world.drive_hand(goal=command.goal, delta=command.delta)
         elif isinstance(command, PointHand):
             self.world.point_hand(command.ray_origin, command.ray_direction)
+        elif isinstance(command, RestHand):
+            self.world.rest_hand()
         elif isinstance(command, ShapeHand):
             self.world.shape_hand(command.gesture)
         elif isinstance(command, AgentCommand):

@@ -21,8 +21,9 @@ JSON event a line, flushed as it happens (an interrupt loses at most the line be
 A session is also a demonstration of each model whose demonstrated task it carried out from
 its start state to its goal, as perception saw it (its readings tracked again from the start,
 exactly as `task compile` will): one line in `task record`'s format (trial, seed, rate_hz,
-scene, actions, readings, code; `actions` are the tracked ones, a person's true actions being
-unknown) appended to `DIR/demonstrations/<model>/<demonstration>.jsonl`, which
+scene, actions, readings, code, and `stop_at_home`: a person's stop is the hand back home,
+not a pause to think (intent/state_tracker.py); `actions` are the tracked ones, a person's
+true actions being unknown) appended to `DIR/demonstrations/<model>/<demonstration>.jsonl`, which
 `testbed task compile --include-sessions DIR` mixes with the simulated recordings.
 """
 
@@ -201,7 +202,7 @@ class SessionRecorder(Agent):
         task = demo.task
         about = {"model": model.name, "demonstration": demo.name}
         readings = tuple(kept(r, model.keep) for r in s.readings)
-        steps, tracker = track(model.encoder(demo.name), RecordedTrial(0, s.world.seed, (), readings))
+        steps, tracker = track(model.encoder(demo.name), RecordedTrial(0, s.world.seed, (), readings, stop_at_home=True))
         if not steps:
             return {**about, "written": False, "why": "no step was seen"}
         if steps[0].state != task.start:
@@ -217,7 +218,8 @@ class SessionRecorder(Agent):
         line = {"trial": trial, "seed": s.world.seed, "rate_hz": s.world.task.camera.rate_hz,
                 "scene": scene_digest(s.world.task)[:SCENE_STAMP],
                 "actions": [task.actions[step.action].name for step in steps],
-                "readings": [r.to_dict() for r in readings], "code": self.code, "session": s.path.stem}
+                "readings": [r.to_dict() for r in readings], "stop_at_home": True, "code": self.code,
+                "session": s.path.stem}
         with path.open("a") as out:
             out.write(json.dumps(line, separators=(",", ":")) + "\n")
         return {**about, "written": True, "file": str(path), "trial": trial, "steps": len(steps)}

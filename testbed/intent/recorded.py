@@ -29,6 +29,7 @@ class RecordedTrial:
     actions: tuple[str, ...]
     readings: tuple[SceneReading, ...]
     scene: str | None = None  # the scene it was recorded in (`tasks.digest.scene_digest`, 16 hex digits)
+    stop_at_home: bool = False  # a person drove the hand: a stop is a rest at home (state_tracker.py)
 
 
 def sessions_file(folder: Path, model: str, demonstration: str) -> Path:
@@ -54,7 +55,7 @@ def load_trials(path: Path) -> list[RecordedTrial]:
                     d = json.loads(line)
                     out.append(RecordedTrial(int(d["trial"]), int(d["seed"]), tuple(d["actions"]),
                                              tuple(SceneReading.from_dict(r, f"{path}:{n}") for r in d["readings"]),
-                                             d.get("scene")))
+                                             d.get("scene"), bool(d.get("stop_at_home", False))))
                 except (KeyError, TypeError, ValueError) as err:
                     raise BadInput(f"{path}:{n}", Problem("", "one recorded trial as JSON", repr(err))) from None
     except (OSError, EOFError, UnicodeDecodeError) as err:  # a truncated or non-gzip file
@@ -64,10 +65,11 @@ def load_trials(path: Path) -> list[RecordedTrial]:
 
 
 def track(encoder: StateEncoder, trial: RecordedTrial) -> tuple[list[Step], StateTracker]:
-    """The episode perception saw in one trial; `stop` where the trial ended with one."""
+    """The episode perception saw in one trial; `stop` where the trial ended with one (a
+    person's session: a stop only at the hand's home, as the live tracker took it)."""
     tracker = StateTracker(encoder)
     for reading in trial.readings:
-        tracker.feed(reading)
+        tracker.feed(reading, stop_at_home=trial.stop_at_home)
     if trial.actions and trial.actions[-1] == encoder.task.actions[encoder.task.stop].name:
         tracker.close_trial()
     return list(tracker.steps), tracker

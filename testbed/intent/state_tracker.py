@@ -32,6 +32,13 @@ next_state) steps the model learns from and the suggestion is checked against:
   (`arm_busy`: the arm knows what it is doing) a resting hand is a human waiting for the
   team, not a stop; and after a step of the arm's (`arm_stepped`) the human has to work
   again before a rest is a stop, as at the start.
+- **Home.** The hand's home is where it first rested (the start's rest, the mean of its
+  frames, before the human worked), and then where the last stop was taken. A scripted human only
+  ever pauses there, between actions; a person in the browser's seat also stops to think
+  with the open hand over a cube. With `stop_at_home` (the intention agent sets it while a
+  person drives the hand, `feed`), a rest is a stop only within `HOME_RADIUS_PX` of home: a
+  pause anywhere else is a person thinking, and the stop is the hand brought back home and
+  kept still (the seat's rest key). Without it, the rule is the scripts' (any rest).
 """
 
 from __future__ import annotations
@@ -71,6 +78,10 @@ REST_RADIUS_PX = 4.0
 """... and the most it may be from where the rest is (the mean of the rest's frames): a frame
 the camera delivered twice looks still, wherever the hand is going."""
 
+HOME_RADIUS_PX = 8.0
+"""With `stop_at_home`: the most a stop's rest may be from the hand's home (overhead pixels;
+5 cm at the overview's 6.2 mm a pixel, a palm's width)."""
+
 
 @dataclass
 class _CueState:
@@ -100,6 +111,8 @@ class StateTracker:
     _hand_time: float | None = None  # when the hand last seen was seen
     _period: float | None = None  # the camera's period: the shortest gap between two frames with a hand
     _worked: bool = False  # a step or a state change since the start or the last stop
+    _home: tuple[float, float] | None = None  # where the hand rests: see the module doc
+    _home_open: bool = True  # the first rest: home follows it until it ends or the human works
 
     def __post_init__(self) -> None:
         self._cues = [_CueState(c) for c in self.encoder.cues]
@@ -112,9 +125,11 @@ class StateTracker:
     def last_step(self) -> Step | None:
         return self.steps[-1] if self.steps else None
 
-    def feed(self, reading: SceneReading, arm_busy: bool = False) -> list[Step]:
+    def feed(self, reading: SceneReading, arm_busy: bool = False, stop_at_home: bool = False) -> list[Step]:
         """One frame's reading; returns the steps it completed (usually none). `arm_busy`: the
-        robot arm is carrying out a move (a resting hand then waits, it does not stop)."""
+        robot arm is carrying out a move (a resting hand then waits, it does not stop);
+        `stop_at_home`: a rest is a stop only at the hand's home (a person drives the hand:
+        the module doc)."""
         self.frames += 1
         new: list[Step] = []
         s = self.encoder.encode(reading)
@@ -125,7 +140,7 @@ class StateTracker:
             if s != self.state:
                 new += self._hold(s, reading.time, adopt=self.state is None)
         self._record(new, reading.time)
-        cued = self._watch_cues(reading) + self._watch_stop(reading, arm_busy)
+        cued = self._watch_cues(reading) + self._watch_stop(reading, arm_busy, stop_at_home)
         self._record(cued, reading.time)
         return new + cued
 
@@ -134,7 +149,15 @@ class StateTracker:
         self.step_times.extend([time] * len(steps))
         stop = self.task.stop
         if any(st.action != stop for st in steps):
-            self._worked = True
+            self._work()
+
+    @property
+    def home(self) -> tuple[float, float] | None:
+        """Where the hand rests (overhead pixels; the module doc), if it has rested yet."""
+        return self._home
+
+    def _work(self) -> None:
+        self._worked, self._home_open = True, False
 
     def arm_stepped(self) -> None:
         """The last step was the arm's: the human waits for the team, and a rest is a stop
@@ -175,7 +198,7 @@ class StateTracker:
         self._recent.append((now, s))
         if adopt:
             return []
-        self._worked = True
+        self._work()
         steps = self.explain(previous, s)
         if not steps:
             self.unexplained += 1
@@ -224,7 +247,7 @@ class StateTracker:
         return []
 
 
-    def _watch_stop(self, reading: SceneReading, arm_busy: bool = False) -> list[Step]:
+    def _watch_stop(self, reading: SceneReading, arm_busy: bool = False, stop_at_home: bool = False) -> list[Step]:
         hand, previous, then = reading.hand, self._hand, self._hand_time
         if hand is not None:  # stillness is against the hand last seen (a frame without it is a misread)
             if then is not None and reading.time > then:
@@ -243,6 +266,7 @@ class StateTracker:
             self._unrested += 1
             if self._unrested > MISREAD_FRAMES:
                 self._still_since = None
+                self._home_open = self._home_open and self._home is None
             return []
         self._unrested = 0
         if self._still_since is None:
@@ -250,12 +274,16 @@ class StateTracker:
         else:  # where the rest is: the mean of its frames' hands
             self._rested += 1
             self._rest_at = tuple(a + (h - a) / self._rested for a, h in zip(self._rest_at, hand))
+        if self._home_open:
+            self._home = self._rest_at
         task = self.task
         if (not self._worked or self.state is None or self.pending
                 or reading.time - self._still_since < STOP_SECONDS - 1e-9
                 or not task.available[self.state, task.stop]):
             return []
-        self._worked = False
+        if stop_at_home and self._home is not None and math.dist(self._rest_at, self._home) > HOME_RADIUS_PX:
+            return []  # a person's pause away from home: thinking, not the end
+        self._worked, self._home = False, self._rest_at
         return [Step(self.state, task.stop, self.state)]
 
 

@@ -268,10 +268,14 @@ class SimulatedHuman:
         return hand.move(goal, self.variation.t(seconds), gesture, arc * self.variation.amplitude
                          if arc else 0.0, phase)
 
+    def rest_drive(self, side: str | None = None) -> np.ndarray:
+        """The drive set-point (x, y, z, yaw, pitch, roll) of a hand at rest: the task's rest
+        for that hand, palm down."""
+        return np.array([*self.stage.task.human.rest[side or self.working_side], *palm_down()], float)
+
     def rest(self, side: str | None = None, phase: Phase | None = None) -> Iterator[Motion]:
         hand = self.hands[side or self.working_side]
-        rest = self.stage.task.human.rest[hand.side]
-        yield self.reach(hand, [*rest, *palm_down()], RETREAT, "Empty", over=self.table() + EMPTY_TRAVEL,
+        yield self.reach(hand, self.rest_drive(hand.side), RETREAT, "Empty", over=self.table() + EMPTY_TRAVEL,
                          phase=phase or Phase("Empty", TRANSPORT_EMPTY))
 
     def grasp(self, prop: Body, hold: bool, gesture: str | None = None) -> Iterator[Motion]:

@@ -364,6 +364,12 @@ class World:
         person = self._person()
         return person.move_to(goal, self.time) if goal is not None else person.nudge(delta, self.time)
 
+    def rest_hand(self) -> np.ndarray:
+        """Send the person's palm back to where the hand rests between actions (the task's rest
+        for the working hand, palm down, as the scripts go there), at a human pace; returns the
+        goal (what the hand holds, it still holds: open it there with `shape_hand`)."""
+        return self._person().move_to(self.human.rest_drive(), self.time)
+
     def point_hand(self, origin, direction) -> tuple[str, np.ndarray]:
         """A click's ray: the person's palm goes over what it hits first (hands aside). Over a
         free prop, to where the hand comes straight down on it (`SimulatedHuman.approach`);

@@ -5,7 +5,8 @@
 - **Keys** (viser's command hotkeys; the camera keeps W A S D Q E and the arrows): KEYS below,
   so a keyboard alone can do the whole task. Each press moves the palm's goal by one STEP.
 - **The gizmo** on the palm, shown only to the seat's holder, for finer moves and tilting.
-- **Buttons** for each gesture of the IRL paper's Table 1 the hand can close into, and Open.
+- **Buttons** for each gesture of the IRL paper's Table 1 the hand can close into, and Open;
+  **Rest** (key P): the palm back home, where a still, open, empty hand is the stop.
 
 Every press and click goes through `Viewer.request`, which checks on the server that the
 browser holds the seat (seat.py); a watcher's is refused with a notice.
@@ -18,7 +19,7 @@ import html
 import numpy as np
 
 from testbed.viewer.panels import Panel
-from testbed.viewer.state import HandBack, MoveHand, PointHand, SeatView, ShapeHand, TakeSeat, ViewState
+from testbed.viewer.state import HandBack, MoveHand, PointHand, RestHand, SeatView, ShapeHand, TakeSeat, ViewState
 
 #: One press: the palm's goal moves this far (m), or turns this much (rad).
 STEP_XY, STEP_Z, STEP_ANGLE = 0.02, 0.01, np.radians(10.0)
@@ -42,6 +43,9 @@ MOVES: dict[str, tuple[str, tuple[float, ...]]] = {
 #: key -> the gesture the hand closes into (Table 1), or opens to.
 SHAPES: dict[str, str] = {"1": "Grip", "2": "GripTrans", "3": "Spoon", "4": "Hold", "0": "Empty"}
 TAKE_KEY, HAND_BACK_KEY = "Y", "H"
+#: The palm back home, where the hand rests between actions: kept still there, open and empty,
+#: it is the stop (a pause anywhere else is a person thinking: intent/state_tracker.py).
+REST_KEY = "P"
 
 
 def help_text() -> str:
@@ -50,6 +54,7 @@ def help_text() -> str:
     shapes = " · ".join(f"**{k}** {'open' if g == 'Empty' else g}" for k, g in SHAPES.items())
     return (f"**{TAKE_KEY}** take the seat · **{HAND_BACK_KEY}** hand back  \n"
             f"Click the table or a prop: the palm goes over it.  \n{moves}  \n{shapes}  \n"
+            f"**{REST_KEY}** rest: the palm back home; still there, open and empty, it is the stop  \n"
             "The gizmo on the palm moves and tilts it finely.")
 
 
@@ -76,6 +81,8 @@ class SeatControls(Panel):
             label = "Open" if gesture == "Empty" else gesture
             button = gui.add_button(f"{label} ({key})")
             button.on_click(lambda e, g=gesture: v.request(ShapeHand(g, client_id=e.client_id), f"Closing into {g}"))
+        rest = gui.add_button(f"Rest ({REST_KEY})")
+        rest.on_click(lambda e: v.request(RestHand(client_id=e.client_id), "Resting the hand"))
         gui.add_markdown(help_text())
         for key, (what, delta) in MOVES.items():
             command = gui.add_command(f"Hand: {what}", hotkey=key)
@@ -87,6 +94,8 @@ class SeatControls(Panel):
                                                               f"Closing into {g}"))
         gui.add_command("Take the seat", hotkey=TAKE_KEY).on_trigger(
             lambda e: v.request(TakeSeat(client_id=e.client_id), "Taking the seat"))
+        gui.add_command("Hand: rest", hotkey=REST_KEY).on_trigger(
+            lambda e: v.request(RestHand(client_id=e.client_id), "Resting the hand"))
         gui.add_command("Hand back", hotkey=HAND_BACK_KEY).on_trigger(
             lambda e: v.request(HandBack(client_id=e.client_id), "Handing back"))
         v.server.scene.on_click()(self._clicked)

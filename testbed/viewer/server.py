@@ -48,6 +48,7 @@ from testbed.viewer.state import (
     Play,
     PointHand,
     RejectAssist,
+    RestHand,
     Reset,
     SetSpeed,
     ShapeHand,
@@ -57,7 +58,7 @@ from testbed.viewer.state import (
 )
 
 #: Commands that drive the human's hand: only the seat's holder may send them.
-DRIVING = (MoveHand, PointHand, ShapeHand)
+DRIVING = (MoveHand, PointHand, RestHand, ShapeHand)
 
 PUSH_HZ = 30.0
 ECHO_TIMEOUT = 2.0  # seconds a browser may take to echo

@@ -142,6 +142,12 @@ class MoveHand(Command):
 
 
 @dataclass(frozen=True)
+class RestHand(Command):
+    """The person's palm goes back to where the hand rests between actions (its home, at the
+    table's edge), open and empty: kept still there, it is a stop (intent/state_tracker.py)."""
+
+
+@dataclass(frozen=True)
 class PointHand(Command):
     """A click on the canvas: the palm goes over what the ray from the camera hits first
     (a prop, or the table), at a human pace."""
