@@ -202,7 +202,8 @@ class SessionRecorder(Agent):
         task = demo.task
         about = {"model": model.name, "demonstration": demo.name}
         readings = tuple(kept(r, model.keep) for r in s.readings)
-        steps, tracker = track(model.encoder(demo.name), RecordedTrial(0, s.world.seed, (), readings, stop_at_home=True))
+        session = RecordedTrial(0, s.world.seed, (), readings, stop_at_home=True)  # a person's: stops at home
+        steps, tracker = track(model.encoder(demo.name), session)
         if not steps:
             return {**about, "written": False, "why": "no step was seen"}
         if steps[0].state != task.start:

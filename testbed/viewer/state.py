@@ -144,7 +144,8 @@ class MoveHand(Command):
 @dataclass(frozen=True)
 class RestHand(Command):
     """The person's palm goes back to where the hand rests between actions (its home, at the
-    table's edge), open and empty: kept still there, it is a stop (intent/state_tracker.py)."""
+    table's edge; what it holds, it still holds): kept still there, open and empty, it is a
+    stop (intent/state_tracker.py)."""
 
 
 @dataclass(frozen=True)
