@@ -293,3 +293,80 @@ def test_a_sliver_of_the_plate_under_the_bowl_does_not_move_it():
         # at the setting as the model reads it: within an area feature's radius (FeatureSpec's
         # default, 6 cm, which table_setting keeps); the sliver's middle was 6.7 cm off
         assert np.hypot(*(np.array(objects.positions["plate"][:2]) - setting)) < 0.06
+
+
+# ---------------------------------------------------------------------- what passes over a stack
+
+
+@pytest.fixture(scope="module")
+def blue_green():
+    """cube_stacking, seed 11 (the world whose stack the occlusion sweep lost): green on blue,
+    the hand back at rest; the perception agent that watched it and its last clean frame."""
+    from testbed.app.headless import Headless
+    from testbed.app.perception_agent import PerceptionAgent
+    from testbed.tasks.loader import load_task
+
+    agent = PerceptionAgent()
+    with Headless(load_task("cube_stacking"), 11, [agent]) as run:
+        run.advance(0.6)
+        run.perform("place blue", settle=0.6)
+        run.perform("place green", settle=1.0)
+        assert agent.latest.objects.stack == ("cube_blue", "cube_green")
+        yield agent, run.world.render()
+
+
+def _passing_over(agent, frame, colour) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The frame with a disc of `colour` 30 cm over the table (faults.OCCLUDER_HEIGHT) hiding
+    the stack, as the occlusion fault paints its arm or hand: (rgb, depth, the disc)."""
+    import cv2
+
+    from testbed.perception.faults import OCCLUDER_HEIGHT, metres_per_pixel
+
+    layer = agent.perception.objects
+    col, row = frame.intrinsics.project(np.array([layer.positions["cube_blue"]]))[0]
+    disc = np.zeros(frame.rgb.shape[:2], np.uint8)
+    cv2.circle(disc, (int(round(col)), int(round(row))), int(0.07 / metres_per_pixel(frame)), 1, -1)
+    inside = disc.astype(bool)
+    rgb, depth = frame.rgb.copy(), frame.depth.copy()
+    rgb[inside] = colour
+    depth[inside] = np.median(frame.depth) - OCCLUDER_HEIGHT  # the table is most of the frame
+    return rgb, depth, inside
+
+
+def test_an_arm_passing_over_the_stack_hides_it_and_does_not_empty_it(blue_green):
+    """The grey arm hides both cubes for a few frames: what is hidden is no evidence that the
+    stack is gone (objects.ObjectLayer._update_stack); it was read as empty before, and the
+    suggestion went back to 'place blue'. When the arm has passed, the stack is read again."""
+    import copy
+
+    from testbed.perception.faults import ARM_RGB
+
+    agent, frame = blue_green
+    layer = copy.deepcopy(agent.perception.objects)
+    rgb, depth, _ = _passing_over(agent, frame, ARM_RGB)
+    for _ in range(5):
+        state = layer.update(rgb, depth, frame.intrinsics)
+        assert {"cube_blue", "cube_green"}.isdisjoint(state.sightings)
+        assert state.stack == ("cube_blue", "cube_green")
+    state = layer.update(frame.rgb, frame.depth, frame.intrinsics)
+    assert "cube_green" in state.sightings and state.stack == ("cube_blue", "cube_green")
+
+
+@pytest.mark.parametrize("height, taken", [(None, False), (0.17, True)])
+def test_a_hand_high_over_the_stack_takes_nothing(blue_green, height, taken):
+    """A skin-toned hand passing 30 cm over the table, read as closing (the gesture the real
+    hand below it was read in), is too high over the green cube to take it (REACH_ABOVE);
+    the same hand at 17 cm, where the scripts' hand closes on a stack's top, takes it."""
+    import copy
+
+    from testbed.perception.faults import SKIN_RGB
+
+    agent, frame = blue_green
+    layer = copy.deepcopy(agent.perception.objects)
+    rgb, depth, disc = _passing_over(agent, frame, SKIN_RGB)
+    if height is not None:
+        depth[disc] = np.median(frame.depth) - height
+    layer.update(rgb, depth, frame.intrinsics, skin=disc, hand_closed=False, hand=disc, gesture="Empty")
+    state = layer.update(rgb, depth, frame.intrinsics, skin=disc, hand_closed=True, hand=disc, gesture="Grip")
+    assert (state.held == "cube_green") is taken
+    assert state.stack == (("cube_blue",) if taken else ("cube_blue", "cube_green"))

@@ -56,6 +56,10 @@ GRASP_REACH = 0.12  # a closing hand takes a prop whose middle is this close to 
 TOUCH_REACH = 0.025  # a prop's pixels this close to the fingers and palm touch it (blur leaves a gap of mixed pixels)
 HINTED_REACH = 0.2  # ... or this close, if the gesture is the one for that prop (a spoon is long)
 RETRY_FRAMES = 4  # a hand that closed on nothing keeps looking this many frames (see _update_held)
+#: A closing hand takes only a prop whose top is at most this far below it (the hand's middle,
+#: from depth): grasps in the shipped tasks close 0.01 to 0.08 m above the prop's top; a hand
+#: passing 30 cm over the table (perception/faults.py's occluder) reaches nothing under it.
+REACH_ABOVE = 0.12
 SEEN_MIN_PIXELS = 4
 TOP_PERCENTILE = 95  # a prop's top: this percentile of its pixels' heights (at set-up and at run time)
 CHROMATIC = 24.0  # a colour this far from grey (|Cr - 128, Cb - 128|) is judged by its chroma's direction
@@ -341,6 +345,8 @@ class ObjectLayer:
                 alone = hinted == (name,)  # the gesture is this prop's alone
                 if seen is not None and not seen.touching and not alone:
                     continue  # in plain view and apart from the hand: not taken
+                if hand_point[2] - self._top(name, seen) > REACH_ABOVE:
+                    continue  # the hand is high over it: passing, not taking
                 where = seen.position if seen is not None else self.positions.get(name)
                 if where is None:
                     if alone:
@@ -353,6 +359,14 @@ class ObjectLayer:
                 self.held = min(near)[1]
         if self.held is not None and self.held in self.stack:
             self.stack.remove(self.held)
+
+    def _top(self, name: str, seen: Sighting | None) -> float:
+        """A prop's top above the table: as seen now; a stacked cube's level; else at rest."""
+        if seen is not None:
+            return seen.height + self.geometry.table_height
+        if name in self.stack:
+            return (self.stack.index(name) + 1) * self.model.cube_size + self.geometry.table_height
+        return self.model.props[name].rest_height + self.geometry.table_height
 
     def _put_down(self, name: str) -> None:
         """Where a released prop now is: on the stack if it was brought down over it."""
@@ -451,7 +465,9 @@ class ObjectLayer:
     # ------------------------------------------------------------------ the stack
 
     def _update_stack(self, sightings, skin, intrinsics) -> None:
-        """Read the stack from the cubes resting inside; hold it while a hand hides it."""
+        """Read the stack from the cubes resting inside; hold it while a hand hides it, or while
+        none of its cubes is seen anywhere and none is in the hand (an arm or a second hand
+        passing over it: what is hidden is no evidence that the stack is gone)."""
         size = self.model.cube_size
         cubes = {n: s for n, s in sightings.items() if self.model.props[n].stackable and not s.partial}
         resting = {n: s for n, s in cubes.items() if s.area == "inside" and not s.lifted and n != self.held}
@@ -461,6 +477,8 @@ class ObjectLayer:
                          >= size * (len(self.stack) - 0.25)):
             return  # the hand is over the stack and shows nothing new: keep what we knew
         if not resting:
+            if self.stack and not any(c in cubes or c == self.held for c in self.stack):
+                return  # every cube of it unseen, none taken: something hides it (an arm passing)
             self.stack = []
             return
         top_name, top = max(resting.items(), key=lambda kv: kv[1].height)
