@@ -370,3 +370,42 @@ def test_a_hand_high_over_the_stack_takes_nothing(blue_green, height, taken):
     state = layer.update(rgb, depth, frame.intrinsics, skin=disc, hand_closed=True, hand=disc, gesture="Grip")
     assert (state.held == "cube_green") is taken
     assert state.stack == (("cube_blue",) if taken else ("cube_blue", "cube_green"))
+
+
+def test_the_working_hand_is_followed_past_a_second_hand_further_in(scene, reader):
+    """A skin-toned second hand (the occlusion fault's, painted as it paints it) reaches
+    further in than the resting hand: found afresh, it would be the working hand (the one
+    reaching furthest in); followed from the last frame (hands.FOLLOW_M), the resting hand is."""
+    import cv2
+
+    from testbed.perception.faults import SKIN_RGB
+
+    world, frame = scene
+    table = world.task.table
+    half = (table.size[0] / 2, table.size[1] / 2)
+    rest = reader.locate(frame.rgb, frame.intrinsics, table.height, half)
+    assert rest is not None
+    rgb = frame.rgb.copy()
+    h, w = rgb.shape[:2]
+    second = np.zeros((h, w), np.uint8)
+    cv2.ellipse(second, (w // 2, h // 3), (30, 14), 30, 0, 360, 1, -1)  # 19 x 9 cm, mid-table
+    rgb[second.astype(bool)] = SKIN_RGB
+    fresh = reader.locate(rgb, frame.intrinsics, table.height, half)
+    followed = reader.locate(rgb, frame.intrinsics, table.height, half, follow=rest.fix.centre)
+    assert fresh is not None and second[int(fresh.fix.centre[1]), int(fresh.fix.centre[0])]
+    assert followed is not None and np.allclose(followed.fix.centre, rest.fix.centre, atol=1.0)
+
+
+def test_a_rest_while_a_second_hand_passes_is_still_a_stop():
+    """coffee_making/stop_early, seed 16 at occlusion 0.5 (as the sweep seeds it): the human
+    stops with the open hand at rest while a second hand sweeps across the table for 0.6 s;
+    it was taken for the working hand (reaching further in), the rest was broken, and the
+    reminder that the stop came too early (a correction) was lost. Followed, it is not."""
+    from testbed.app.scenario_runner import run_scenario
+    from testbed.tasks.scenario import load_scenario
+
+    scenario = dataclasses.replace(load_scenario("tasks/coffee_making/scenarios/stop_early.yaml"), seed=16)
+    assert occluder(9.8, MODERATE, 16)[0] == "hand"  # it passes during the rest
+    result = run_scenario(scenario, "irl", 0.0, 16, faults={"occlusion": MODERATE})
+    assert [s.ok for s in result.steps] == [True, True, True]
+    assert result.steps[-1].correction

@@ -3,7 +3,9 @@
 The overhead frame (all of the table, a few millimetres a pixel) shows both hands and
 forearms as skin components. The working hand is the one reaching furthest into the
 workspace (its fingertips furthest from the human's edge of the table, the bottom of the
-image); a resting hand lies at the edge. Its close-up is a window of the same camera's
+image); a resting hand lies at the edge. Once found it is followed: in the next frame, the
+hand within `FOLLOW_M` of it is the working hand, so a second hand passing over the table (the
+occlusion fault's) is not taken for it, nor its pass for the hand's motion. Its close-up is a window of the same camera's
 high-resolution sensor centred on the hand (a region-of-interest readout), so the 50 x 50
 crop has enough pixels behind it.
 """
@@ -23,6 +25,9 @@ WINDOW_M = 0.36
 GRIP_LENGTH = 0.12
 #: A hand-sized skin blob must be at least this long (a hand is 0.19 m): not a round patch.
 MIN_SPAN_M = 0.12
+#: The working hand of the last frame is followed to a component whose middle is this close to
+#: where it was (a hand moves at most about 10 cm in a frame at 10 frames a second).
+FOLLOW_M = 0.25
 
 
 @dataclass(frozen=True)
@@ -35,24 +40,31 @@ class HandFix:
 
 
 def working_hand(skin: SkinMask, metres_per_pixel: float, near: tuple[float, float] | None = None,
-                 towards: tuple[float, float] | None = None) -> HandFix | None:
+                 towards: tuple[float, float] | None = None,
+                 follow: tuple[float, float] | None = None) -> HandFix | None:
     """The working hand's component, or None when no hand-sized skin is in view: the one
     reaching furthest in, or, in a close-up, the one nearest `near` (the window's centre);
-    `towards`: the hand's direction as the overhead frame saw it (`hand_pose`)."""
-    best, best_score = None, np.inf
+    `towards`: the hand's direction as the overhead frame saw it (`hand_pose`); `follow`: the
+    middle of the last frame's working hand (`HandFix.centre`): the hand nearest it, if one is
+    within FOLLOW_M, is the working hand still (the module doc)."""
+    length = HAND_LENGTH / metres_per_pixel
+    fixes = []
     for component in skin.components:
         pose = hand_pose(component, towards)
         if near is None and pose.span * metres_per_pixel < MIN_SPAN_M:
             continue
-        score = pose.tip[1] if near is None else np.hypot(pose.centre[0] - near[0], pose.centre[1] - near[1])
-        if score < best_score:
-            best, best_score = (component, pose), score
-    if best is None:
+        centre = np.array(pose.tip) - np.array(pose.axis) * length * 0.5
+        fixes.append(HandFix(pose, (float(centre[0]), float(centre[1])), component))
+    if not fixes:
         return None
-    component, pose = best
-    length = HAND_LENGTH / metres_per_pixel
-    centre = np.array(pose.tip) - np.array(pose.axis) * length * 0.5
-    return HandFix(pose, (float(centre[0]), float(centre[1])), component)
+    if near is not None:
+        return min(fixes, key=lambda f: np.hypot(f.pose.centre[0] - near[0], f.pose.centre[1] - near[1]))
+    if follow is not None:
+        distance = {id(f): np.hypot(f.centre[0] - follow[0], f.centre[1] - follow[1]) for f in fixes}
+        followed = min(fixes, key=lambda f: distance[id(f)])
+        if distance[id(followed)] * metres_per_pixel <= FOLLOW_M:
+            return followed
+    return min(fixes, key=lambda f: f.pose.tip[1])
 
 
 def hand_part(fix: HandFix, metres_per_pixel: float, length: float = HAND_LENGTH) -> np.ndarray:

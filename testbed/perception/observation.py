@@ -36,16 +36,23 @@ class Observation:
 
 @dataclass
 class Perception:
-    """Stateful (the object layer remembers what it cannot see): one per scene."""
+    """Stateful (the object layer remembers what it cannot see, and the working hand is
+    followed from frame to frame): one per scene."""
 
     reader: GestureReader
     objects: ObjectLayer
     table_height: float
     table_half: tuple[float, float]
+    hand: tuple[float, float] | None = None  # the middle of the working hand last found (pixels)
 
     def locate(self, overview) -> HandLocation | None:
-        """Step one: the hand in the overhead frame, and the close-up window to read."""
-        return self.reader.locate(overview.rgb, overview.intrinsics, self.table_height, self.table_half)
+        """Step one: the hand in the overhead frame (the one followed, `hands.working_hand`),
+        and the close-up window to read."""
+        location = self.reader.locate(overview.rgb, overview.intrinsics, self.table_height, self.table_half,
+                                      follow=self.hand)
+        if location is not None:
+            self.hand = location.fix.centre
+        return location
 
     def observe(self, overview, location: HandLocation | None, close_up=None) -> Observation:
         """Step two: the gesture from the close-up, the objects from the overhead frame."""

@@ -62,15 +62,16 @@ class GestureReader:
         return self.distance / self.sensor_focal
 
     def locate(self, overview: np.ndarray, intrinsics, table_height: float,
-               table_half: tuple[float, float]) -> HandLocation | None:
-        """The working hand in the overhead frame and the close-up window to read."""
+               table_half: tuple[float, float], follow: tuple[float, float] | None = None) -> HandLocation | None:
+        """The working hand in the overhead frame and the close-up window to read; `follow`: the
+        last frame's hand (`hands.working_hand`)."""
         rgb = check_rgb(overview, "overhead frame")
         if getattr(self, "_region_key", None) != (rgb.shape, table_height, table_half):
             self._region = table_region(intrinsics, table_height, table_half)
             self._region_key = (rgb.shape, table_height, table_half)
         mpp = self.distance / intrinsics.focal_px
         gains = grey_world_gains(rgb)
-        fix = working_hand(self.skin.segment(rgb, mpp, gains, self._region), mpp)
+        fix = working_hand(self.skin.segment(rgb, mpp, gains, self._region), mpp, follow=follow)
         if fix is None:
             return None
         centre, size = window_for(fix, (rgb.shape[1], rgb.shape[0]), (self.sensor, self.sensor),
