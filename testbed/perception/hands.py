@@ -12,6 +12,7 @@ crop has enough pixels behind it.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -60,9 +61,8 @@ def working_hand(skin: SkinMask, metres_per_pixel: float, near: tuple[float, flo
     if near is not None:
         return min(fixes, key=lambda f: np.hypot(f.pose.centre[0] - near[0], f.pose.centre[1] - near[1]))
     if follow is not None:
-        distance = {id(f): np.hypot(f.centre[0] - follow[0], f.centre[1] - follow[1]) for f in fixes}
-        followed = min(fixes, key=lambda f: distance[id(f)])
-        if distance[id(followed)] * metres_per_pixel <= FOLLOW_M:
+        followed = min(fixes, key=lambda f: math.dist(f.centre, follow))
+        if math.dist(followed.centre, follow) * metres_per_pixel <= FOLLOW_M:
             return followed
     return min(fixes, key=lambda f: f.pose.tip[1])
 

@@ -57,8 +57,9 @@ TOUCH_REACH = 0.025  # a prop's pixels this close to the fingers and palm touch 
 HINTED_REACH = 0.2  # ... or this close, if the gesture is the one for that prop (a spoon is long)
 RETRY_FRAMES = 4  # a hand that closed on nothing keeps looking this many frames (see _update_held)
 #: A closing hand takes only a prop whose top is at most this far below it (the hand's middle,
-#: from depth): grasps in the shipped tasks close 0.01 to 0.08 m above the prop's top; a hand
-#: passing 30 cm over the table (perception/faults.py's occluder) reaches nothing under it.
+#: from depth): the scripts' grasps close from 0.01 m below to 0.08 m above the prop's top
+#: (`python tools/grasp_heights.py`); a hand passing 30 cm over the table (perception/faults.py's
+#: occluder) reaches nothing under it.
 REACH_ABOVE = 0.12
 SEEN_MIN_PIXELS = 4
 TOP_PERCENTILE = 95  # a prop's top: this percentile of its pixels' heights (at set-up and at run time)
