@@ -398,7 +398,7 @@ def test_the_working_hand_is_followed_past_a_second_hand_further_in(scene, reade
 
 def test_a_rest_while_a_second_hand_passes_is_still_a_stop():
     """coffee_making/stop_early, seed 16 at occlusion 0.5 (as the sweep seeds it): the human
-    stops with the open hand at rest while a second hand sweeps across the table for 0.6 s;
+    stops with the open hand at rest while a second hand sweeps across the table for 0.9 s;
     it was taken for the working hand (reaching further in), the rest was broken, and the
     reminder that the stop came too early (a correction) was lost. Followed, it is not."""
     from testbed.app.scenario_runner import run_scenario

@@ -26,6 +26,7 @@ def main() -> None:
     parser.add_argument("scenarios", nargs="*", default=list(DEFAULT))
     args = parser.parse_args()
     takes: list[dict] = []
+    current = None  # the scenario being run (set in the loop below, read by `watched`)
     original = ObjectLayer._update_held
 
     def watched(layer, sightings, hand_point, hand_closed, gesture):

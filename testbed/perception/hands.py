@@ -5,9 +5,9 @@ forearms as skin components. The working hand is the one reaching furthest into 
 workspace (its fingertips furthest from the human's edge of the table, the bottom of the
 image); a resting hand lies at the edge. Once found it is followed: in the next frame, the
 hand within `FOLLOW_M` of it is the working hand, so a second hand passing over the table (the
-occlusion fault's) is not taken for it, nor its pass for the hand's motion. Its close-up is a window of the same camera's
-high-resolution sensor centred on the hand (a region-of-interest readout), so the 50 x 50
-crop has enough pixels behind it.
+occlusion fault's) is not taken for it, nor its pass for the hand's motion. Its close-up is a
+window of the same camera's high-resolution sensor centred on the hand (a region-of-interest
+readout), so the 50 x 50 crop has enough pixels behind it.
 """
 
 from __future__ import annotations

@@ -362,7 +362,8 @@ class ObjectLayer:
             self.stack.remove(self.held)
 
     def _top(self, name: str, seen: Sighting | None) -> float:
-        """A prop's top above the table: as seen now; a stacked cube's level; else at rest."""
+        """A prop's top, world z (as the hand's point from depth): as seen now; a stacked cube's
+        level; else where it stands at rest."""
         if seen is not None:
             return seen.height + self.geometry.table_height
         if name in self.stack:
