@@ -97,3 +97,48 @@ def test_the_committed_modified_cnn_reads_hands_under_light_and_a_poor_sensor():
         frames.close()
     shares = {f: r / n for f, r in right.items()}
     assert min(shares.values()) >= 0.9, shares
+
+
+def test_a_network_of_another_shape_and_an_augmentation_of_its_own_train():
+    """`train(build=..., augment=...)` (what tools/gesture_remedies.py tries): the network built
+    is the one trained (its C4 and H8 as asked, S7 still the 108-vector), and the augmentation
+    given is the one each batch goes through: one that blanks every crop leaves the network
+    nothing to tell the gestures apart by, so it answers one gesture for every crop."""
+    from testbed.training.gesture_training import Dataset, train
+
+    rng = np.random.default_rng(0)
+    labels = np.arange(40) % len(GESTURES)
+    crops = np.zeros((40, 50, 50), np.float32)
+    for i, label in enumerate(labels):  # each gesture a bar in its own column: easy to learn
+        crops[i, 5:45, 4 + 9 * label:10 + 9 * label] = 1.0
+    crops += rng.uniform(0, 0.05, crops.shape).astype(np.float32)
+    data = Dataset(crops, labels, 0)
+    wide = train(data, True, seed=3, epochs=60, build=lambda: GestureCNN(True, c4_maps=24, h8_units=32))
+    assert wide.c4.out_channels == 24 and wide.h8.out_features == 32
+    assert wide.features(torch.zeros(1, 1, 50, 50)).shape == (1, 108)
+    assert np.mean(predict(wide, crops)[0] == labels) == 1.0
+    blind = train(data, True, seed=3, epochs=15, augment=lambda batch, generator: torch.zeros_like(batch))
+    assert len(set(predict(blind, crops)[0].tolist())) == 1
+
+
+def test_a_sample_is_its_close_up_cut_to_a_crop_and_a_segment_can_be_swapped():
+    """`GestureFrames.read` is `read_close_up` then `crop_of`, draw for draw (so a remedy tried
+    on kept close-ups reads them as training and the bench did); `crop_of(close, segment)` cuts
+    with the segmentation given: one that finds no skin gives no crop."""
+    from testbed.perception.skin import SkinModel
+    from testbed.training.gesture_data import GestureFrames
+
+    frames = GestureFrames()
+    try:
+        frames.stage(np.random.default_rng(5))
+        sample = frames.read(np.random.default_rng(6))
+        close = frames.read_close_up(np.random.default_rng(6))
+        assert frames.staged_label == sample.label
+        assert sample.crop is not None and np.array_equal(frames.crop_of(close), sample.crop)
+
+        def nothing(rgb, metres_per_pixel, gains=None, region=None):
+            return SkinModel.filtered(np.zeros(rgb.shape[:2], bool), metres_per_pixel)
+
+        assert frames.crop_of(close, nothing) is None
+    finally:
+        frames.close()

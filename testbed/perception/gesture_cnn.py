@@ -49,7 +49,8 @@ def fixed_masks() -> torch.Tensor:
 class GestureCNN(nn.Module):
     """Both networks: `fixed_c2=True` is the paper's modified CNN, False the traditional."""
 
-    def __init__(self, fixed_c2: bool = True, classes: int = len(GESTURES)):
+    def __init__(self, fixed_c2: bool = True, classes: int = len(GESTURES), c4_maps: int = C4_MAPS,
+                 h8_units: int = H8_UNITS):
         super().__init__()
         self.fixed_c2 = fixed_c2
         if fixed_c2:
@@ -58,12 +59,12 @@ class GestureCNN(nn.Module):
             self.c2 = nn.Conv2d(1, 8, 3, bias=False)
         self.c2_bias = nn.Parameter(torch.zeros(8))
         self.s3 = nn.MaxPool2d(2)
-        self.c4 = nn.Conv2d(8, C4_MAPS, 5)
+        self.c4 = nn.Conv2d(8, c4_maps, 5)
         self.s5 = nn.MaxPool2d(2)
-        self.c6 = nn.Conv2d(C4_MAPS, C6_MAPS, 5)
+        self.c6 = nn.Conv2d(c4_maps, C6_MAPS, 5)
         self.s7 = nn.MaxPool2d(3)
-        self.h8 = nn.Linear(C6_MAPS * 2 * 2, H8_UNITS)
-        self.o9 = nn.Linear(H8_UNITS, classes)
+        self.h8 = nn.Linear(C6_MAPS * 2 * 2, h8_units)
+        self.o9 = nn.Linear(h8_units, classes)
         self.act = nn.Tanh()
 
     def c2_filters(self) -> torch.Tensor:

@@ -169,6 +169,11 @@ class SkinModel:
         raw = self.classify(rgb, gains)
         if region is not None:
             raw = raw & region
+        return self.filtered(raw, metres_per_pixel)
+
+    @staticmethod
+    def filtered(raw: np.ndarray, metres_per_pixel: float) -> SkinMask:
+        """A raw skin mask opened, closed and cut to its hand-sized components."""
         k = max(3, int(round(0.006 / metres_per_pixel)) | 1)  # half a finger's width, odd
         kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (k, k))
         opened = cv2.morphologyEx(raw.astype(np.uint8), cv2.MORPH_OPEN, kernel)

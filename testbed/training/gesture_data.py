@@ -69,6 +69,17 @@ class Sample:
 
 
 @dataclass(frozen=True)
+class CloseUp:
+    """What a hand's crop is read from: its close-up as the camera delivered it, the overview's
+    white-balance gains (the close-up is balanced with them) and the forearm-to-fingers axis
+    the overview saw (`calibration.hand_pose`'s `towards`)."""
+
+    rgb: np.ndarray
+    gains: np.ndarray
+    axis: tuple[float, float]
+
+
+@dataclass(frozen=True)
 class CameraLook:
     """A randomised camera for one training sample (the module doc): per-channel gains applied
     before the 8-bit clip (exposure times cast), then blur, read noise and JPEG, each of the
@@ -194,17 +205,34 @@ class GestureFrames:
              randomised: bool = True) -> Sample:
         """The staged sample through the pipeline (`crop_from_scene`); `randomised`: through
         its randomised camera, if it drew one (False: the clean camera, for scoring)."""
-        gesture, transitive, look = self._staged
-        crop = self.crop_from_scene(rng, faults, time, look if randomised else None)
-        return Sample(crop, GESTURES.index(gesture), gesture, transitive)
+        gesture, transitive, _ = self._staged
+        close = self.read_close_up(rng, faults, time, randomised)
+        return Sample(None if close is None else self.crop_of(close), GESTURES.index(gesture), gesture, transitive)
+
+    def read_close_up(self, rng: np.random.Generator | None, faults=None, time: float | None = None,
+                      randomised: bool = True) -> CloseUp | None:
+        """The staged sample's close-up (`close_up_from_scene`), as `read` takes its crop from."""
+        return self.close_up_from_scene(rng, faults, time, self._staged[2] if randomised else None)
+
+    @property
+    def staged_label(self) -> int:
+        """The staged sample's gesture, as its index in GESTURES."""
+        return GESTURES.index(self._staged[0])
 
     def crop_from_scene(self, rng: np.random.Generator | None = None, faults=None,
                         time: float | None = None, look: CameraLook | None = None) -> np.ndarray | None:
-        """The run-time pipeline on the scene as it is: overview, hand, close-up, crop.
+        """The run-time pipeline on the scene as it is: overview, hand, close-up, crop
+        (`close_up_from_scene`, then `crop_of`)."""
+        close = self.close_up_from_scene(rng, faults, time, look)
+        return None if close is None else self.crop_of(close)
+
+    def close_up_from_scene(self, rng: np.random.Generator | None = None, faults=None,
+                            time: float | None = None, look: CameraLook | None = None) -> CloseUp | None:
+        """The overview, the working hand in it and its close-up, as the camera delivers them.
         `look`: a randomised camera (training); `faults` (`ImageFaults`), if given, acts on the
         overview and the close-up after the camera's own noise, as `PerceptionAgent.on_frame`
-        applies them (a dropped frame: no crop); `time`: the frame's time for them (an
-        occluder passes by the clock)."""
+        applies them (a dropped frame, or no hand in the overview: None); `time`: the frame's
+        time for them (an occluder passes by the clock)."""
         world = self.world
         overview = world.render()
         if time is not None:
@@ -224,14 +252,20 @@ class GestureFrames:
         centre, size = window_for(fix, (overview.rgb.shape[1], overview.rgb.shape[0]),
                                   (self.sensor, self.sensor), self.sensor_focal, world.camera.spec.distance)
         close = world.camera.render_window(world.time, centre, size, (self.sensor, self.sensor))
-        middle = (close.rgb.shape[1] / 2, close.rgb.shape[0] / 2)
         close_rgb = _noisy(close.rgb, rng)
         if look is not None:
             close_rgb = look.apply(close_rgb, rng)
         if faults is not None:
             close_rgb = faults.close_up(close_rgb, self.window_mpp)
-        near = working_hand(self.skin.segment(close_rgb, self.window_mpp, gains), self.window_mpp, middle,
-                            fix.pose.axis)
+        return CloseUp(close_rgb, gains, fix.pose.axis)
+
+    def crop_of(self, close: CloseUp, segment=None) -> np.ndarray | None:
+        """The close-up's hand, calibrated and cut to 50 x 50 (None: no hand in it); `segment`:
+        another skin segmentation than the model's (`SkinModel.segment`'s signature), for
+        trying a remedy on the same close-ups (tools/gesture_remedies.py)."""
+        segment = segment or self.skin.segment
+        middle = (close.rgb.shape[1] / 2, close.rgb.shape[0] / 2)
+        near = working_hand(segment(close.rgb, self.window_mpp, close.gains), self.window_mpp, middle, close.axis)
         if near is None:
             return None
         crop, _ = calibrate(near.mask, self.window_mpp, towards=near.pose.axis)

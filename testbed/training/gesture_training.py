@@ -45,11 +45,14 @@ def _augment(batch: torch.Tensor, generator: torch.Generator) -> torch.Tensor:
     return nn.functional.grid_sample(batch, grid, align_corners=False, padding_mode="zeros")
 
 
-def train(data: Dataset, fixed_c2: bool, seed: int, epochs: int = EPOCHS, progress=None) -> GestureCNN:
+def train(data: Dataset, fixed_c2: bool, seed: int, epochs: int = EPOCHS, progress=None,
+          augment=_augment, build=None) -> GestureCNN:
+    """Train a network on `data`. `augment(batch, generator)`: each batch's augmentation;
+    `build()`: an untrained network of another shape (called after the seed is set)."""
     torch.manual_seed(seed)
     torch.set_num_threads(1)
     generator = torch.Generator().manual_seed(seed)
-    model = GestureCNN(fixed_c2=fixed_c2)
+    model = GestureCNN(fixed_c2=fixed_c2) if build is None else build()
     optimiser = torch.optim.SGD(model.parameters(), lr=LEARNING_RATE, momentum=MOMENTUM)
     schedule = torch.optim.lr_scheduler.CosineAnnealingLR(optimiser, epochs)
     x = torch.from_numpy(data.crops[:, None])
@@ -61,7 +64,7 @@ def train(data: Dataset, fixed_c2: bool, seed: int, epochs: int = EPOCHS, progre
         for start in range(0, len(x), BATCH):
             idx = order[start:start + BATCH]
             optimiser.zero_grad()
-            loss = loss_fn(model(_augment(x[idx], generator)), y[idx])
+            loss = loss_fn(model(augment(x[idx], generator)), y[idx])
             loss.backward()
             optimiser.step()
         schedule.step()
