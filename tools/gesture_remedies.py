@@ -1,0 +1,269 @@
+"""Remedies for the modified CNN under the sensor fault, each tried on the same hands.
+
+    python tools/gesture_remedies.py [--n 6000] [--seed 1000] [--score-n 1000] [--jobs 2]
+                                     [--remedies baseline,double_n,...] [--cache DIR]
+
+Issue 23 asks the modified CNN for the paper's 97.24 % at the moderate sensor fault (blur,
+read noise, JPEG at quality 60: perception/faults.py). This tool measures what each remedy
+buys there. The training close-ups of `testbed gestures train --n N --seed S` (the same
+hands, lamps and randomised cameras, `gesture_data.render_samples`' chunks) and the bench's
+hands (`bench_perception.py`'s seed 7, clean and at sensor 0.5, as its gesture columns
+read them) are rendered once and kept in `--cache`; each remedy then cuts its training crops
+from those close-ups, trains a modified CNN (seed S, the committed epochs) and scores it on
+the bench's hands, a hand not found counting as wrong. Prints one JSON object.
+
+    baseline     the committed recipe (at n 6000, seed 1000: the committed weights' scores)
+    double_n     twice the hands (`--n 2N`: the first N are the baseline's)
+    closing      a 3 x 3 closing of a quarter of the training crops, as JPEG's coarse chroma
+                 merges fingers
+    capacity     C4 32 maps and H8 128 units (the paper fixes neither)
+    guided_mask  each channel of the close-up made a local linear function of its luma (a
+                 guided filter, He et al. 2010) before the skin model: JPEG keeps luma at
+                 full resolution and chroma at half
+    luma_snap    pixels within a pixel of the mask's edge assigned to skin or background by the
+                 nearer of the local skin and background luma
+    sensor_768   the close-up from a 768-pixel sensor (2.1 mm a pixel, not 3.1), trained and
+                 scored there
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import pickle
+import sys
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+import torch
+from torch import nn
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from testbed.perception.faults import PASS_PERIOD_S, ImageFaults  # noqa: E402
+from testbed.perception.gesture_cnn import GestureCNN, predict  # noqa: E402
+from testbed.perception.images import apply_gains  # noqa: E402
+from testbed.training import gesture_data  # noqa: E402
+from testbed.training.gesture_training import Dataset, _augment, train  # noqa: E402
+
+REMEDIES = ("baseline", "double_n", "closing", "capacity", "guided_mask", "luma_snap", "sensor_768")
+SCORE_SEED = 7  # bench_perception.GESTURE_SEED
+SENSOR_FAULT = {"sensor": 0.5}
+CLOSING_SHARE = 0.25
+GUIDED_RADIUS, GUIDED_EPS = 2, 4.0  # 5 x 5 windows; eps in grey levels squared
+SNAP_RADIUS, SNAP_WINDOW, SNAP_CONTRAST = 1, 7, 12.0
+
+
+# ---------------------------------------------------------------------------- close-ups
+
+_FRAMES: dict[int, gesture_data.GestureFrames] = {}
+
+
+def _frames(sensor: int) -> gesture_data.GestureFrames:
+    if sensor not in _FRAMES:
+        _FRAMES[sensor] = gesture_data.GestureFrames(sensor=sensor)
+    return _FRAMES[sensor]
+
+
+def _training_chunk(args):
+    """One chunk of `render_samples`' training set, as close-ups: (label, CloseUp | None)."""
+    seed, index, size, sensor = args
+    frames = _frames(sensor)
+    rng = np.random.default_rng(np.random.SeedSequence([seed, index]))
+    out = []
+    for _ in range(size):
+        frames.stage(rng)
+        out.append((frames.staged_label, frames.read_close_up(rng)))
+    return out
+
+
+def _scoring_chunk(args):
+    """Hands lo..hi of the bench's set, clean and at sensor 0.5, as `gestures_under_faults`
+    reads them (the earlier hands are staged to keep the draws, not read)."""
+    lo, hi, sensor = args
+    frames = _frames(sensor)
+    rng = np.random.default_rng(SCORE_SEED)
+    out = []
+    for k in range(hi):
+        frames.stage(rng)
+        if k < lo:
+            continue
+        moment = float(np.random.default_rng([SCORE_SEED, k]).uniform(0.0, PASS_PERIOD_S))
+        reads = {}
+        for name, levels in (("clean", None), ("sensor", SENSOR_FAULT)):
+            faults = ImageFaults(levels, SCORE_SEED * 100_003 + k) if levels else None
+            reads[name] = frames.read_close_up(np.random.default_rng([SCORE_SEED, k, 1]), faults, moment,
+                                               randomised=False)
+        out.append((frames.staged_label, reads))
+    return out
+
+
+def _render(work, jobs: int, fn):
+    """Each piece of `work` rendered by `fn`, yielded in order as it is done, in `jobs` processes."""
+    if jobs <= 1:
+        yield from map(fn, work)
+        return
+    with mp.get_context("spawn").Pool(jobs) as pool:
+        yield from pool.imap(fn, work)
+
+
+def close_ups(cache: Path, kind: str, n: int, seed: int, sensor: int, jobs: int) -> list:
+    """The first `n` training close-ups (`kind` "train") or scoring ones ("score"), each chunk
+    of CHUNK rendered once and kept in `cache` (so `double_n` renders only its second half)."""
+    folder = cache / f"{kind}_seed{seed}_sensor{sensor}"
+    step = gesture_data.CHUNK
+    chunks = [(i, min(step, n - i * step)) for i in range((n + step - 1) // step)]
+    if kind == "train":
+        work = {i: (seed, i, size, sensor) for i, size in chunks}
+        fn = _training_chunk
+    else:
+        work = {i: (i * step, i * step + size, sensor) for i, size in chunks}
+        fn = _scoring_chunk
+    files = {i: folder / f"{i}_{size}.pkl" for i, size in chunks}
+    missing = [i for i, _ in chunks if not files[i].exists()]
+    if missing:
+        folder.mkdir(parents=True, exist_ok=True)
+        for i, data in zip(missing, _render([work[i] for i in missing], jobs, fn)):
+            files[i].write_bytes(pickle.dumps(data))  # each chunk kept as it is done
+    out = []
+    for i, _ in chunks:
+        out += pickle.loads(files[i].read_bytes())
+    return out
+
+
+# ---------------------------------------------------------------------------- remedies
+
+
+def guided_rgb(rgb: np.ndarray, radius: int = GUIDED_RADIUS, eps: float = GUIDED_EPS) -> np.ndarray:
+    """Each channel as a local linear function of the luma (the guided filter's a Y + b,
+    fitted in (2 radius + 1)^2 windows and averaged)."""
+    x = rgb.astype(np.float32)
+    luma = x @ np.array([0.299, 0.587, 0.114], np.float32)
+    size = (2 * radius + 1,) * 2
+    mean_y = cv2.boxFilter(luma, -1, size)
+    var_y = cv2.boxFilter(luma * luma, -1, size) - mean_y * mean_y
+    out = np.empty_like(x)
+    for c in range(3):
+        channel = x[:, :, c]
+        mean_c = cv2.boxFilter(channel, -1, size)
+        a = (cv2.boxFilter(luma * channel, -1, size) - mean_y * mean_c) / (var_y + eps)
+        b = mean_c - a * mean_y
+        out[:, :, c] = cv2.boxFilter(a, -1, size) * luma + cv2.boxFilter(b, -1, size)
+    return np.clip(out + 0.5, 0, 255).astype(np.uint8)
+
+
+def _guided_segment(skin):
+    def segment(rgb, metres_per_pixel, gains=None, region=None):
+        return skin.segment(guided_rgb(rgb), metres_per_pixel, gains, region)
+    return segment
+
+
+def _snap_segment(skin):
+    """The skin model's raw mask, its edge band re-decided by luma, then its own filtering."""
+    def segment(rgb, metres_per_pixel, gains=None, region=None):
+        raw = skin.classify(rgb, gains)
+        if raw.any():
+            luma = apply_gains(rgb, gains).astype(np.float32) @ np.array([0.299, 0.587, 0.114], np.float32)
+            m = raw.astype(np.uint8)
+            kernel = np.ones((2 * SNAP_RADIUS + 1,) * 2, np.uint8)
+            inner = cv2.erode(m, kernel).astype(np.float32)
+            outer = 1.0 - cv2.dilate(m, kernel).astype(np.float32)
+            size = (SNAP_WINDOW, SNAP_WINDOW)
+
+            def local(weight):
+                count = cv2.boxFilter(weight, -1, size, normalize=False)
+                return cv2.boxFilter(luma * weight, -1, size, normalize=False) / np.maximum(count, 1e-6), count
+
+            skin_y, skin_n = local(inner)
+            back_y, back_n = local(outer)
+            band = (outer == 0) & (inner == 0)
+            sure = band & (skin_n > 2) & (back_n > 2) & (np.abs(skin_y - back_y) > SNAP_CONTRAST)
+            raw = raw.copy()
+            raw[sure] = np.abs(luma[sure] - skin_y[sure]) < np.abs(luma[sure] - back_y[sure])
+        return skin.filtered(raw, metres_per_pixel)
+    return segment
+
+
+def _closing_augment(batch: torch.Tensor, generator: torch.Generator) -> torch.Tensor:
+    out = _augment(batch, generator)
+    merge = torch.rand(out.shape[0], generator=generator) < CLOSING_SHARE
+    if merge.any():
+        grown = nn.functional.max_pool2d(out[merge], 3, 1, 1)
+        out[merge] = -nn.functional.max_pool2d(-grown, 3, 1, 1)
+    return out
+
+
+def _crops(frames, items, segment=None) -> Dataset:
+    crops, labels, missing = [], [], 0
+    for label, close in items:
+        crop = None if close is None else frames.crop_of(close, segment)
+        if crop is None:
+            missing += 1
+            continue
+        crops.append(crop)
+        labels.append(label)
+    return Dataset(np.asarray(crops, np.float32).reshape(-1, 50, 50), np.asarray(labels, np.int64), missing)
+
+
+def _accuracy(model, frames, scoring, condition: str, segment=None) -> dict:
+    data = _crops(frames, [(label, reads[condition]) for label, reads in scoring], segment)
+    right = int((predict(model, data.crops)[0] == data.labels).sum()) if len(data.labels) else 0
+    n = len(data.labels) + data.missing
+    return {"accuracy": round(right / n, 4), "missing": data.missing, "n": n}
+
+
+def run_remedy(job) -> tuple[str, dict]:
+    name, args = job
+    sensor = 768 if name == "sensor_768" else gesture_data.SENSOR
+    n = 2 * args.n if name == "double_n" else args.n
+    frames = _frames(sensor)
+    segment = {"guided_mask": _guided_segment, "luma_snap": _snap_segment}.get(name, lambda s: None)(frames.skin)
+    started = time.time()
+    training = _crops(frames, close_ups(args.cache, "train", n, args.seed, sensor, 1), segment)
+    scoring = close_ups(args.cache, "score", args.score_n, SCORE_SEED, sensor, 1)
+    model = train(training, True, seed=args.seed, augment=_closing_augment if name == "closing" else _augment,
+                  build=(lambda: GestureCNN(True, c4_maps=32, h8_units=128)) if name == "capacity" else None)
+    return name, {"sensor_px": sensor, "training_crops": len(training.labels), "training_missing": training.missing,
+                  **{c: _accuracy(model, frames, scoring, c, segment) for c in ("clean", "sensor")},
+                  "seconds": round(time.time() - started, 1)}
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--n", type=int, default=6000, help="training hands (as `gestures train --n`)")
+    parser.add_argument("--seed", type=int, default=1000, help="training seed (as `gestures train --seed`)")
+    parser.add_argument("--score-n", type=int, default=1000, help="the bench's hands to score on")
+    parser.add_argument("--remedies", default=",".join(REMEDIES), help="comma-separated, of: " + ", ".join(REMEDIES))
+    parser.add_argument("--jobs", type=int, default=2, help="processes for rendering and for training")
+    parser.add_argument("--cache", type=Path, default=Path("/tmp/gesture_remedies"),
+                        help="where the rendered close-ups are kept between runs")
+    args = parser.parse_args()
+    remedies = [r.strip() for r in args.remedies.split(",") if r.strip()]
+    unknown = [r for r in remedies if r not in REMEDIES]
+    if unknown:
+        parser.error(f"--remedies: unknown {', '.join(unknown)} (known: {', '.join(REMEDIES)})")
+    started = time.time()
+    for sensor in sorted({768 if r == "sensor_768" else gesture_data.SENSOR for r in remedies}):
+        for n in sorted({2 * args.n if r == "double_n" else args.n for r in remedies
+                         if (r == "sensor_768") == (sensor == 768)}):
+            close_ups(args.cache, "train", n, args.seed, sensor, args.jobs)
+        close_ups(args.cache, "score", args.score_n, SCORE_SEED, sensor, args.jobs)
+    rendered = time.time() - started
+    torch.set_num_threads(1)
+    work = [(r, args) for r in remedies]
+    if args.jobs <= 1:
+        results = dict(map(run_remedy, work))
+    else:
+        with mp.get_context("spawn").Pool(args.jobs) as pool:
+            results = dict(pool.imap_unordered(run_remedy, work))
+    print(json.dumps({"n": args.n, "seed": args.seed, "score_n": args.score_n, "score_seed": SCORE_SEED,
+                      "fault": SENSOR_FAULT, "render_seconds": round(rendered, 1),
+                      "seconds": round(time.time() - started, 1),
+                      "remedies": {r: results[r] for r in remedies}}, indent=1))
+
+
+if __name__ == "__main__":
+    main()
