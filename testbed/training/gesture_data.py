@@ -179,7 +179,7 @@ class GestureFrames:
 
     def sample(self, rng: np.random.Generator, faults=None) -> Sample:
         """One labelled sample; `faults` (`perception.faults.ImageFaults`): what the camera
-        does wrong to this sample's frames (see `crop_from_scene`)."""
+        does wrong to this sample's frames (see `close_up_from_scene`)."""
         self.stage(rng)
         return self.read(rng, faults)
 
@@ -203,8 +203,9 @@ class GestureFrames:
 
     def read(self, rng: np.random.Generator | None, faults=None, time: float | None = None,
              randomised: bool = True) -> Sample:
-        """The staged sample through the pipeline (`crop_from_scene`); `randomised`: through
-        its randomised camera, if it drew one (False: the clean camera, for scoring)."""
+        """The staged sample through the run-time pipeline: overview, hand, close-up
+        (`read_close_up`), crop (`crop_of`); `randomised`: through its randomised camera, if it
+        drew one (False: the clean camera, for scoring)."""
         gesture, transitive, _ = self._staged
         close = self.read_close_up(rng, faults, time, randomised)
         return Sample(None if close is None else self.crop_of(close), GESTURES.index(gesture), gesture, transitive)
@@ -218,13 +219,6 @@ class GestureFrames:
     def staged_label(self) -> int:
         """The staged sample's gesture, as its index in GESTURES."""
         return GESTURES.index(self._staged[0])
-
-    def crop_from_scene(self, rng: np.random.Generator | None = None, faults=None,
-                        time: float | None = None, look: CameraLook | None = None) -> np.ndarray | None:
-        """The run-time pipeline on the scene as it is: overview, hand, close-up, crop
-        (`close_up_from_scene`, then `crop_of`)."""
-        close = self.close_up_from_scene(rng, faults, time, look)
-        return None if close is None else self.crop_of(close)
 
     def close_up_from_scene(self, rng: np.random.Generator | None = None, faults=None,
                             time: float | None = None, look: CameraLook | None = None) -> CloseUp | None:
