@@ -47,7 +47,7 @@ from testbed.perception.faults import PASS_PERIOD_S, ImageFaults  # noqa: E402
 from testbed.perception.gesture_cnn import GestureCNN, predict  # noqa: E402
 from testbed.perception.images import apply_gains  # noqa: E402
 from testbed.training import gesture_data  # noqa: E402
-from testbed.training.gesture_training import Dataset, _augment, train  # noqa: E402
+from testbed.training.gesture_training import Dataset, shift_and_turn, train  # noqa: E402
 
 REMEDIES = ("baseline", "double_n", "closing", "capacity", "guided_mask", "luma_snap", "sensor_768")
 SCORE_SEED = 7  # bench_perception.GESTURE_SEED
@@ -188,7 +188,7 @@ def _snap_segment(skin):
 
 
 def _closing_augment(batch: torch.Tensor, generator: torch.Generator) -> torch.Tensor:
-    out = _augment(batch, generator)
+    out = shift_and_turn(batch, generator)
     merge = torch.rand(out.shape[0], generator=generator) < CLOSING_SHARE
     if merge.any():
         grown = nn.functional.max_pool2d(out[merge], 3, 1, 1)
@@ -224,7 +224,7 @@ def run_remedy(job) -> tuple[str, dict]:
     started = time.time()
     training = _crops(frames, close_ups(args.cache, "train", n, args.seed, sensor, 1), segment)
     scoring = close_ups(args.cache, "score", args.score_n, SCORE_SEED, sensor, 1)
-    model = train(training, True, seed=args.seed, augment=_closing_augment if name == "closing" else _augment,
+    model = train(training, True, seed=args.seed, augment=_closing_augment if name == "closing" else shift_and_turn,
                   build=(lambda: GestureCNN(True, c4_maps=32, h8_units=128)) if name == "capacity" else None)
     return name, {"sensor_px": sensor, "training_crops": len(training.labels), "training_missing": training.missing,
                   **{c: _accuracy(model, frames, scoring, c, segment) for c in ("clean", "sensor")},

@@ -34,7 +34,7 @@ class Dataset:
         return cls(crops, np.array([s.label for s in kept], dtype=np.int64), len(samples) - len(kept))
 
 
-def _augment(batch: torch.Tensor, generator: torch.Generator) -> torch.Tensor:
+def shift_and_turn(batch: torch.Tensor, generator: torch.Generator) -> torch.Tensor:
     """Random shifts of up to 2 pixels and turns of up to 6 degrees."""
     n = batch.shape[0]
     angle = (torch.rand(n, generator=generator) - 0.5) * 2 * np.radians(6)
@@ -46,7 +46,7 @@ def _augment(batch: torch.Tensor, generator: torch.Generator) -> torch.Tensor:
 
 
 def train(data: Dataset, fixed_c2: bool, seed: int, epochs: int = EPOCHS, progress=None,
-          augment=_augment, build=None) -> GestureCNN:
+          augment=shift_and_turn, build=None) -> GestureCNN:
     """Train a network on `data`. `augment(batch, generator)`: each batch's augmentation;
     `build()`: an untrained network of another shape (called after the seed is set)."""
     torch.manual_seed(seed)
