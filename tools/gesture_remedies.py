@@ -45,7 +45,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from testbed.perception.faults import PASS_PERIOD_S, ImageFaults  # noqa: E402
 from testbed.perception.gesture_cnn import GestureCNN, predict  # noqa: E402
-from testbed.perception.images import apply_gains  # noqa: E402
+from testbed.perception.images import apply_gains, rgb_to_ycrcb  # noqa: E402
 from testbed.training import gesture_data  # noqa: E402
 from testbed.training.gesture_training import Dataset, shift_and_turn, train  # noqa: E402
 
@@ -141,7 +141,7 @@ def guided_rgb(rgb: np.ndarray, radius: int = GUIDED_RADIUS, eps: float = GUIDED
     """Each channel as a local linear function of the luma (the guided filter's a Y + b,
     fitted in (2 radius + 1)^2 windows and averaged)."""
     x = rgb.astype(np.float32)
-    luma = x @ np.array([0.299, 0.587, 0.114], np.float32)
+    luma = rgb_to_ycrcb(x)[..., 0]
     size = (2 * radius + 1,) * 2
     mean_y = cv2.boxFilter(luma, -1, size)
     var_y = cv2.boxFilter(luma * luma, -1, size) - mean_y * mean_y
@@ -166,7 +166,7 @@ def _snap_segment(skin):
     def segment(rgb, metres_per_pixel, gains=None, region=None):
         raw = skin.classify(rgb, gains)
         if raw.any():
-            luma = apply_gains(rgb, gains).astype(np.float32) @ np.array([0.299, 0.587, 0.114], np.float32)
+            luma = rgb_to_ycrcb(apply_gains(rgb, gains))[..., 0]
             m = raw.astype(np.uint8)
             kernel = np.ones((2 * SNAP_RADIUS + 1,) * 2, np.uint8)
             inner = cv2.erode(m, kernel).astype(np.float32)
@@ -215,10 +215,19 @@ def _accuracy(model, frames, scoring, condition: str, segment=None) -> dict:
     return {"accuracy": round(right / n, 4), "missing": data.missing, "n": n}
 
 
+def _sensor_of(remedy: str) -> int:
+    """The close-up sensor's side in pixels a remedy is trained and scored at."""
+    return 768 if remedy == "sensor_768" else gesture_data.SENSOR
+
+
+def _hands_of(remedy: str, n: int) -> int:
+    """The training hands a remedy is trained on, for `--n` n."""
+    return 2 * n if remedy == "double_n" else n
+
+
 def run_remedy(job) -> tuple[str, dict]:
     name, args = job
-    sensor = 768 if name == "sensor_768" else gesture_data.SENSOR
-    n = 2 * args.n if name == "double_n" else args.n
+    sensor, n = _sensor_of(name), _hands_of(name, args.n)
     frames = _frames(sensor)
     segment = {"guided_mask": _guided_segment, "luma_snap": _snap_segment}.get(name, lambda s: None)(frames.skin)
     started = time.time()
@@ -246,9 +255,8 @@ def main() -> None:
     if unknown:
         parser.error(f"--remedies: unknown {', '.join(unknown)} (known: {', '.join(REMEDIES)})")
     started = time.time()
-    for sensor in sorted({768 if r == "sensor_768" else gesture_data.SENSOR for r in remedies}):
-        for n in sorted({2 * args.n if r == "double_n" else args.n for r in remedies
-                         if (r == "sensor_768") == (sensor == 768)}):
+    for sensor in sorted({_sensor_of(r) for r in remedies}):
+        for n in sorted({_hands_of(r, args.n) for r in remedies if _sensor_of(r) == sensor}):
             close_ups(args.cache, "train", n, args.seed, sensor, args.jobs)
         close_ups(args.cache, "score", args.score_n, SCORE_SEED, sensor, args.jobs)
     rendered = time.time() - started
