@@ -142,3 +142,33 @@ def test_a_sample_is_its_close_up_cut_to_a_crop_and_a_segment_can_be_swapped():
         assert frames.crop_of(close, nothing) is None
     finally:
         frames.close()
+
+
+def test_a_rendered_hand_is_followed_past_the_occluding_hand_as_in_the_loop():
+    """The bench's hand 114 (seed 7) at occlusion 1: the second hand, in view at that moment,
+    hides the working hand from a fresh search (no hand found), while the hand followed from
+    the clean overview (`hand_centre`, as the loop follows the last frame's) is found and gives
+    the clean crop, pixel for pixel."""
+    from testbed.perception.faults import ImageFaults, occluder
+    from testbed.training.gesture_data import GestureFrames
+
+    seed, k, moment = 7, 114, 2.5909  # bench_perception.GESTURE_SEED, the hand, its pass's moment
+    frames = GestureFrames()
+    try:
+        rng = np.random.default_rng(seed)
+        for _ in range(k + 1):
+            frames.stage(rng)
+        assert occluder(moment, 1.0, seed * 100_003 + k)[0] == "hand"
+        clean = frames.read(None, None, moment, randomised=False)
+        follow = frames.hand_centre()
+        assert clean.crop is not None and follow is not None
+
+        def under_occlusion(follow):
+            return frames.read(None, ImageFaults({"occlusion": 1.0}, seed * 100_003 + k), moment,
+                               randomised=False, follow=follow)
+
+        assert under_occlusion(None).crop is None
+        followed = under_occlusion(follow)
+        assert followed.crop is not None and np.array_equal(followed.crop, clean.crop)
+    finally:
+        frames.close()

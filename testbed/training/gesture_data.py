@@ -202,18 +202,27 @@ class GestureFrames:
         self._staged = (gesture, transitive, look if rng.random() < LOOK_SHARE else None)
 
     def read(self, rng: np.random.Generator | None, faults=None, time: float | None = None,
-             randomised: bool = True) -> Sample:
+             randomised: bool = True, follow: tuple[float, float] | None = None) -> Sample:
         """The staged sample through the run-time pipeline: overview, hand, close-up
         (`read_close_up`), crop (`crop_of`); `randomised`: through its randomised camera, if it
-        drew one (False: the clean camera, for scoring)."""
+        drew one (False: the clean camera, for scoring); `follow`: the last frame's working
+        hand, as the run-time pipeline follows it (`hand_centre`; `hands.working_hand`)."""
         gesture, transitive, _ = self._staged
-        close = self.read_close_up(rng, faults, time, randomised)
+        close = self.read_close_up(rng, faults, time, randomised, follow)
         return Sample(None if close is None else self.crop_of(close), GESTURES.index(gesture), gesture, transitive)
 
     def read_close_up(self, rng: np.random.Generator | None, faults=None, time: float | None = None,
-                      randomised: bool = True) -> CloseUp | None:
+                      randomised: bool = True, follow: tuple[float, float] | None = None) -> CloseUp | None:
         """The staged sample's close-up (`close_up_from_scene`), as `read` takes its crop from."""
-        return self.close_up_from_scene(rng, faults, time, self._staged[2] if randomised else None)
+        return self.close_up_from_scene(rng, faults, time, self._staged[2] if randomised else None, follow)
+
+    def hand_centre(self) -> tuple[float, float] | None:
+        """The staged hand's middle in the clean overview (`HandFix.centre`, pixels), as the
+        frame before would have shown it: what the run-time pipeline follows into a frame where
+        a second hand is in view (`read`'s `follow`). None: no hand in view."""
+        fix = working_hand(self.skin.segment(self.world.render().rgb, self.overview_mpp, None, self.region),
+                           self.overview_mpp)
+        return None if fix is None else fix.centre
 
     @property
     def staged_label(self) -> int:
@@ -221,12 +230,14 @@ class GestureFrames:
         return GESTURES.index(self._staged[0])
 
     def close_up_from_scene(self, rng: np.random.Generator | None = None, faults=None,
-                            time: float | None = None, look: CameraLook | None = None) -> CloseUp | None:
+                            time: float | None = None, look: CameraLook | None = None,
+                            follow: tuple[float, float] | None = None) -> CloseUp | None:
         """The overview, the working hand in it and its close-up, as the camera delivers them.
         `look`: a randomised camera (training); `faults` (`ImageFaults`), if given, acts on the
         overview and the close-up after the camera's own noise, as `PerceptionAgent.on_frame`
         applies them (a dropped frame, or no hand in the overview: None); `time`: the frame's
-        time for them (an occluder passes by the clock)."""
+        time for them (an occluder passes by the clock); `follow`: the last frame's working
+        hand (`hands.working_hand`)."""
         world = self.world
         overview = world.render()
         if time is not None:
@@ -240,7 +251,8 @@ class GestureFrames:
                 return None
             seen = faulty.rgb
         gains = grey_world_gains(seen)
-        fix = working_hand(self.skin.segment(seen, self.overview_mpp, gains, self.region), self.overview_mpp)
+        fix = working_hand(self.skin.segment(seen, self.overview_mpp, gains, self.region), self.overview_mpp,
+                           follow=follow)
         if fix is None:
             return None
         centre, size = window_for(fix, (overview.rgb.shape[1], overview.rgb.shape[0]),

@@ -172,7 +172,10 @@ def gestures_under_faults(n: int, conditions, seed: int = GESTURE_SEED, weights=
     close-up, after the camera's own noise (the same noise for every condition). Light, camera,
     sensor and occlusion draw their lamp, knock and pass from the sample's own seed (so the
     four lamps, warm or cold, brighter or dimmer, are all in the set), an occluder's pass from a
-    random moment of its period. A hand not found counts as wrong. (Dropped and late frames
+    random moment of its period. The pipeline follows the working hand from the frame before
+    (`hands.FOLLOW_M`): each hand is found first in the clean overview (`hand_centre`) and
+    followed into every condition, so a second hand passing by is judged as in the loop, not
+    read afresh. A hand not found counts as wrong. (Dropped and late frames
     act on time, not on a frame's pixels: they are measured over the runs, `object_layer_run`,
     gesture included.)"""
     from testbed.perception.faults import PASS_PERIOD_S, ImageFaults
@@ -189,10 +192,12 @@ def gestures_under_faults(n: int, conditions, seed: int = GESTURE_SEED, weights=
         for k in range(n):
             frames.stage(rng)
             moment = float(np.random.default_rng([seed, k]).uniform(0.0, PASS_PERIOD_S))
+            follow = frames.hand_centre()
             for c in conditions:
                 levels = _condition(*c)
                 faults = ImageFaults(levels, seed * 100_003 + k) if levels else None
-                sample = frames.read(np.random.default_rng([seed, k, 1]), faults, moment, randomised=False)
+                sample = frames.read(np.random.default_rng([seed, k, 1]), faults, moment, randomised=False,
+                                     follow=follow)
                 if sample.crop is None:
                     tally[c]["missing"] += 1
                     continue
