@@ -1,7 +1,7 @@
 """Remedies for the modified CNN under the sensor fault, each tried on the same hands.
 
     python tools/gesture_remedies.py [--n 6000] [--seed 1000] [--score-n 1000] [--jobs 2]
-                                     [--remedies baseline,double_n,...] [--cache DIR]
+                                     [--remedies baseline,double_n,...] [--cache DIR] [--parts]
 
 Issue 23 asks the modified CNN for the paper's 97.24 % at the moderate sensor fault (blur,
 read noise, JPEG at quality 60: perception/faults.py). This tool measures what each remedy
@@ -11,6 +11,10 @@ hands (`bench_perception.py`'s seed 7, clean and at sensor 0.5, as its gesture c
 read them) are rendered once and kept in `--cache`; each remedy then cuts its training crops
 from those close-ups, trains a modified CNN (seed S, the committed epochs) and scores it on
 the bench's hands, a hand not found counting as wrong. Prints one JSON object.
+`--parts` also scores the committed weights on the bench's clean close-ups with each part of
+the sensor fault alone, at level 0.5 (blur, read noise, both, JPEG, and JPEG keeping the chroma
+at full resolution, 4:4:4, where the fault's is 4:2:0, as nearly every camera's): which part
+takes the hands.
 
     baseline     the committed recipe (at n 6000, seed 1000: the committed weights' scores)
     double_n     twice the hands (`--n 2N`: the first N are the baseline's)
@@ -24,11 +28,17 @@ the bench's hands, a hand not found counting as wrong. Prints one JSON object.
                  nearer of the local skin and background luma
     sensor_768   the close-up from a 768-pixel sensor (2.1 mm a pixel, not 3.1), trained and
                  scored there
+    sensor_copies  each training close-up twice: as rendered, and through the fault module's
+                 own sensor fault (`faults.degrade`) at a level drawn from [0, 1]
+    sensor_matched each training close-up twice: as rendered, and through the sensor fault at
+                 exactly the scored level 0.5 (not a recipe: a ceiling on what training on the
+                 fault can buy, with the crops as the pipeline cuts them)
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import multiprocessing as mp
 import pickle
@@ -43,13 +53,16 @@ from torch import nn
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from testbed.perception.faults import PASS_PERIOD_S, ImageFaults  # noqa: E402
+from testbed.perception.faults import (  # noqa: E402
+    BLUR_SD_PX, JPEG_BEST, JPEG_SPAN, NOISE_SD, PASS_PERIOD_S, ImageFaults, degrade)
 from testbed.perception.gesture_cnn import GestureCNN, predict  # noqa: E402
 from testbed.perception.images import apply_gains, rgb_to_ycrcb  # noqa: E402
+from testbed.perception.weights_store import load_models  # noqa: E402
 from testbed.training import gesture_data  # noqa: E402
 from testbed.training.gesture_training import Dataset, shift_and_turn, train  # noqa: E402
 
-REMEDIES = ("baseline", "double_n", "closing", "capacity", "guided_mask", "luma_snap", "sensor_768")
+REMEDIES = ("baseline", "double_n", "closing", "capacity", "guided_mask", "luma_snap", "sensor_768",
+            "sensor_copies", "sensor_matched")
 SCORE_SEED = 7  # bench_perception.GESTURE_SEED
 SENSOR_FAULT = {"sensor": 0.5}
 CLOSING_SHARE = 0.25
@@ -196,6 +209,19 @@ def _closing_augment(batch: torch.Tensor, generator: torch.Generator) -> torch.T
     return out
 
 
+def _with_sensor_copies(items: list, seed: int, level: float | None) -> list:
+    """`items` and, after them, each close-up again through `degrade` at `level` (None: a
+    level drawn from [0, 1] for each), every draw from (seed, the item's index)."""
+    copies = []
+    for i, (label, close) in enumerate(items):
+        if close is None:
+            continue
+        rng = np.random.default_rng([seed, i, 2])
+        at = float(rng.uniform(0.0, 1.0)) if level is None else level
+        copies.append((label, dataclasses.replace(close, rgb=degrade(close.rgb, at, rng))))
+    return items + copies
+
+
 def _crops(frames, items, segment=None) -> Dataset:
     crops, labels, missing = [], [], 0
     for label, close in items:
@@ -215,6 +241,48 @@ def _accuracy(model, frames, scoring, condition: str, segment=None) -> dict:
     return {"accuracy": round(right / n, 4), "missing": data.missing, "n": n}
 
 
+def _jpeg(rgb: np.ndarray, quality: int, full_chroma: bool = False) -> np.ndarray:
+    flags = [cv2.IMWRITE_JPEG_QUALITY, quality]
+    if full_chroma:
+        flags += [cv2.IMWRITE_JPEG_SAMPLING_FACTOR, cv2.IMWRITE_JPEG_SAMPLING_FACTOR_444]
+    _, data = cv2.imencode(".jpg", rgb[:, :, ::-1], flags)
+    return cv2.imdecode(data, cv2.IMREAD_COLOR)[:, :, ::-1].copy()
+
+
+def sensor_parts(level: float = SENSOR_FAULT["sensor"]) -> dict:
+    """Each part of `faults.degrade` at `level` alone, as a function of (rgb, rng)."""
+    quality = int(round(JPEG_BEST - JPEG_SPAN * level))
+
+    def blur(rgb, rng):
+        return cv2.GaussianBlur(rgb, (0, 0), BLUR_SD_PX * level)
+
+    def noise(rgb, rng):
+        return np.clip(rgb.astype(np.float32) + rng.normal(0.0, NOISE_SD * level, rgb.shape), 0, 255).astype(np.uint8)
+
+    return {"blur": blur, "noise": noise, "blur_noise": lambda rgb, rng: noise(blur(rgb, rng), rng),
+            "jpeg": lambda rgb, rng: _jpeg(rgb, quality),
+            "jpeg_444": lambda rgb, rng: _jpeg(rgb, quality, full_chroma=True),
+            "all": lambda rgb, rng: degrade(rgb, level, rng)}
+
+
+def score_parts(cache: Path, score_n: int) -> dict:
+    """The committed modified CNN on the bench's clean close-ups with each part of the sensor
+    fault applied (`sensor_parts`; the noise drawn from (SCORE_SEED, the hand, 3)), beside the
+    clean and the bench's own sensor-0.5 reading."""
+    frames = _frames(gesture_data.SENSOR)
+    model = load_models()[0]["modified"]
+    scoring = close_ups(cache, "score", score_n, SCORE_SEED, gesture_data.SENSOR, 1)
+    out = {c: _accuracy(model, frames, scoring, c) for c in ("clean", "sensor")}
+    for name, part in sensor_parts().items():
+        applied = []
+        for k, (label, reads) in enumerate(scoring):
+            clean = reads["clean"]
+            rgb = None if clean is None else part(clean.rgb, np.random.default_rng([SCORE_SEED, k, 3]))
+            applied.append((label, {"part": None if clean is None else dataclasses.replace(clean, rgb=rgb)}))
+        out[name] = _accuracy(model, frames, applied, "part")
+    return out
+
+
 def _sensor_of(remedy: str) -> int:
     """The close-up sensor's side in pixels a remedy is trained and scored at."""
     return 768 if remedy == "sensor_768" else gesture_data.SENSOR
@@ -231,7 +299,10 @@ def run_remedy(job) -> tuple[str, dict]:
     frames = _frames(sensor)
     segment = {"guided_mask": _guided_segment, "luma_snap": _snap_segment}.get(name, lambda s: None)(frames.skin)
     started = time.time()
-    training = _crops(frames, close_ups(args.cache, "train", n, args.seed, sensor, 1), segment)
+    items = close_ups(args.cache, "train", n, args.seed, sensor, 1)
+    if name in ("sensor_copies", "sensor_matched"):
+        items = _with_sensor_copies(items, args.seed, None if name == "sensor_copies" else SENSOR_FAULT["sensor"])
+    training = _crops(frames, items, segment)
     scoring = close_ups(args.cache, "score", args.score_n, SCORE_SEED, sensor, 1)
     model = train(training, True, seed=args.seed, augment=_closing_augment if name == "closing" else shift_and_turn,
                   build=(lambda: GestureCNN(True, c4_maps=32, h8_units=128)) if name == "capacity" else None)
@@ -249,6 +320,8 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=2, help="processes for rendering and for training")
     parser.add_argument("--cache", type=Path, default=Path("/tmp/gesture_remedies"),
                         help="where the rendered close-ups are kept between runs")
+    parser.add_argument("--parts", action="store_true",
+                        help="also score the committed weights under each part of the sensor fault alone")
     args = parser.parse_args()
     remedies = [r.strip() for r in args.remedies.split(",") if r.strip()]
     unknown = [r for r in remedies if r not in REMEDIES]
@@ -267,10 +340,12 @@ def main() -> None:
     else:
         with mp.get_context("spawn").Pool(args.jobs) as pool:
             results = dict(pool.imap_unordered(run_remedy, work))
+    parts = score_parts(args.cache, args.score_n) if args.parts else None
     print(json.dumps({"n": args.n, "seed": args.seed, "score_n": args.score_n, "score_seed": SCORE_SEED,
                       "fault": SENSOR_FAULT, "render_seconds": round(rendered, 1),
                       "seconds": round(time.time() - started, 1),
-                      "remedies": {r: results[r] for r in remedies}}, indent=1))
+                      "remedies": {r: results[r] for r in remedies},
+                      **({"parts": parts} if parts else {})}, indent=1))
 
 
 if __name__ == "__main__":
