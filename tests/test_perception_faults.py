@@ -130,6 +130,18 @@ def test_sensor_adds_noise_and_blur_to_colour_not_depth(scene):
     assert edges(out.rgb) != edges(frame.rgb)
 
 
+def test_jpeg_halves_the_chroma_unless_asked_for_full_chroma():
+    """`images.jpeg`: a camera's JPEG keeps the chroma at half resolution (4:2:0), so a
+    one-pixel red stripe on grey loses most of its redness; at 4:4:4 it keeps it."""
+    from testbed.perception.images import jpeg, rgb_to_ycrcb
+
+    rgb = np.full((32, 32, 3), 128, np.uint8)
+    rgb[:, 15] = (220, 60, 60)
+    redness = lambda out: float(rgb_to_ycrcb(out[:, 15])[..., 1].mean() - 128.0)
+    assert redness(jpeg(rgb, 95, full_chroma=True)) > 0.8 * redness(rgb)
+    assert redness(jpeg(rgb, 95)) < 0.7 * redness(rgb)
+
+
 def test_occluder_is_in_colour_and_in_depth(scene):
     _, frame = scene
     at = dataclasses.replace(frame, time=_in_view(6, 1.0))

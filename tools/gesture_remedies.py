@@ -56,7 +56,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from testbed.perception.faults import (  # noqa: E402
     BLUR_SD_PX, JPEG_BEST, JPEG_SPAN, NOISE_SD, PASS_PERIOD_S, ImageFaults, degrade)
 from testbed.perception.gesture_cnn import GestureCNN, predict  # noqa: E402
-from testbed.perception.images import apply_gains, rgb_to_ycrcb  # noqa: E402
+from testbed.perception.images import apply_gains, jpeg, rgb_to_ycrcb  # noqa: E402
 from testbed.perception.weights_store import load_models  # noqa: E402
 from testbed.training import gesture_data  # noqa: E402
 from testbed.training.gesture_training import Dataset, shift_and_turn, train  # noqa: E402
@@ -241,14 +241,6 @@ def _accuracy(model, frames, scoring, condition: str, segment=None) -> dict:
     return {"accuracy": round(right / n, 4), "missing": data.missing, "n": n}
 
 
-def _jpeg(rgb: np.ndarray, quality: int, full_chroma: bool = False) -> np.ndarray:
-    flags = [cv2.IMWRITE_JPEG_QUALITY, quality]
-    if full_chroma:
-        flags += [cv2.IMWRITE_JPEG_SAMPLING_FACTOR, cv2.IMWRITE_JPEG_SAMPLING_FACTOR_444]
-    _, data = cv2.imencode(".jpg", rgb[:, :, ::-1], flags)
-    return cv2.imdecode(data, cv2.IMREAD_COLOR)[:, :, ::-1].copy()
-
-
 def sensor_parts(level: float = SENSOR_FAULT["sensor"]) -> dict:
     """Each part of `faults.degrade` at `level` alone, as a function of (rgb, rng)."""
     quality = int(round(JPEG_BEST - JPEG_SPAN * level))
@@ -260,8 +252,8 @@ def sensor_parts(level: float = SENSOR_FAULT["sensor"]) -> dict:
         return np.clip(rgb.astype(np.float32) + rng.normal(0.0, NOISE_SD * level, rgb.shape), 0, 255).astype(np.uint8)
 
     return {"blur": blur, "noise": noise, "blur_noise": lambda rgb, rng: noise(blur(rgb, rng), rng),
-            "jpeg": lambda rgb, rng: _jpeg(rgb, quality),
-            "jpeg_444": lambda rgb, rng: _jpeg(rgb, quality, full_chroma=True),
+            "jpeg": lambda rgb, rng: jpeg(rgb, quality),
+            "jpeg_444": lambda rgb, rng: jpeg(rgb, quality, full_chroma=True),
             "all": lambda rgb, rng: degrade(rgb, level, rng)}
 
 

@@ -37,7 +37,7 @@ import cv2
 import numpy as np
 
 from testbed.errors import BadInput, Problem
-from testbed.perception.images import apply_gains
+from testbed.perception.images import apply_gains, jpeg
 
 FAULTS = ("light", "camera", "sensor", "occlusion", "frames")
 """The kinds of fault, in the order they are applied to a frame."""
@@ -237,9 +237,7 @@ def degrade(rgb: np.ndarray, level: float, rng: np.random.Generator) -> np.ndarr
     out = cv2.GaussianBlur(rgb, (0, 0), BLUR_SD_PX * level)
     noisy = out.astype(np.float32) + rng.normal(0.0, NOISE_SD * level, out.shape).astype(np.float32)
     out = np.clip(noisy, 0, 255).astype(np.uint8)
-    quality = int(round(JPEG_BEST - JPEG_SPAN * level))
-    ok, data = cv2.imencode(".jpg", out[:, :, ::-1], [cv2.IMWRITE_JPEG_QUALITY, quality])
-    return cv2.imdecode(data, cv2.IMREAD_COLOR)[:, :, ::-1].copy() if ok else out
+    return jpeg(out, int(round(JPEG_BEST - JPEG_SPAN * level)))
 
 
 def occluder(time: float, level: float, seed: int) -> tuple[str, float, float, float] | None:

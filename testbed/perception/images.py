@@ -117,6 +117,17 @@ def rgb_to_ycrcb(rgb: np.ndarray) -> np.ndarray:
     return np.stack([y, 128.0 + 0.713 * (rgb[..., 0] - y), 128.0 + 0.564 * (rgb[..., 2] - y)], axis=-1)
 
 
+def jpeg(rgb: np.ndarray, quality: int, full_chroma: bool = False) -> np.ndarray:
+    """`rgb` (uint8) compressed as JPEG at `quality` and decoded again, as a camera delivers
+    it: the chroma at half resolution (4:2:0, libjpeg's default), or, `full_chroma`, at full
+    (4:4:4). The image unchanged where it could not be encoded."""
+    flags = [cv2.IMWRITE_JPEG_QUALITY, int(quality)]
+    if full_chroma:
+        flags += [cv2.IMWRITE_JPEG_SAMPLING_FACTOR, cv2.IMWRITE_JPEG_SAMPLING_FACTOR_444]
+    ok, data = cv2.imencode(".jpg", np.ascontiguousarray(rgb[:, :, ::-1]), flags)
+    return cv2.imdecode(data, cv2.IMREAD_COLOR)[:, :, ::-1].copy() if ok else rgb
+
+
 def ycrcb_to_rgb(ycrcb: np.ndarray, normalised: bool = False) -> np.ndarray:
     """RGB (float, unclipped) of Y, Cr, Cb (..., 3), the inverse of `rgb_to_ycrcb`;
     `normalised`: the chroma is `to_crcb`'s shading-normalised one."""

@@ -34,7 +34,7 @@ import pybullet as p
 from testbed.perception.calibration import calibrate
 from testbed.perception.gesture_cnn import GESTURES
 from testbed.perception.hands import table_region, window_for, working_hand
-from testbed.perception.images import grey_world_gains
+from testbed.perception.images import grey_world_gains, jpeg
 from testbed.perception.skin import SkinModel, skin_samples
 from testbed.sim.camera import Light
 from testbed.sim.gestures import HAND_JOINTS, gesture_vector
@@ -105,10 +105,7 @@ class CameraLook:
         if self.noise > 0 and rng is not None:
             out = out + rng.normal(0.0, self.noise, out.shape).astype(np.float32)
         out = np.clip(out, 0, 255).astype(np.uint8)
-        if self.quality:
-            _, data = cv2.imencode(".jpg", out[:, :, ::-1], [cv2.IMWRITE_JPEG_QUALITY, self.quality])
-            out = cv2.imdecode(data, cv2.IMREAD_COLOR)[:, :, ::-1].copy()
-        return out
+        return jpeg(out, self.quality) if self.quality else out
 
 
 def random_light(rng: np.random.Generator) -> Light:
