@@ -421,3 +421,31 @@ def test_a_rest_while_a_second_hand_passes_is_still_a_stop():
     result = run_scenario(scenario, "irl", 0.0, 16, faults={"occlusion": MODERATE})
     assert [s.ok for s in result.steps] == [True, True, True]
     assert result.steps[-1].correction
+
+
+def test_a_prop_let_go_for_one_misread_frame_in_the_air_is_taken_back(blue_green):
+    """coffee_making/task3, seeds 4, 10 and 14 at sensor 0.5: the spoon held over the cup, one
+    frame read Empty lets it go in the air, and the next frame's Spoon must take it back; with
+    the prop's top taken as where it rests, the hand was too high over it (REACH_ABOVE) and the
+    spoon was lost. Here the green cube, taken off the stack and lifted 25 cm: one frame open,
+    then closed again, and it is held again (not put back on the stack)."""
+    import copy
+
+    from testbed.perception.faults import SKIN_RGB
+
+    agent, frame = blue_green
+    layer = copy.deepcopy(agent.perception.objects)
+    rgb, depth, disc = _passing_over(agent, frame, SKIN_RGB)
+    table = np.median(frame.depth)
+
+    def hand_at(height, closed, gesture):
+        d = depth.copy()
+        d[disc] = table - height
+        return layer.update(rgb, d, frame.intrinsics, skin=disc, hand_closed=closed, hand=disc, gesture=gesture)
+
+    hand_at(0.17, False, "Empty")
+    assert hand_at(0.17, True, "Grip").held == "cube_green"
+    assert hand_at(0.25, True, "Grip").held == "cube_green"
+    assert hand_at(0.25, False, "Empty").held is None  # the misread frame
+    state = hand_at(0.25, True, "Grip")
+    assert state.held == "cube_green" and state.stack == ("cube_blue",)

@@ -269,6 +269,7 @@ class ObjectLayer:
     _was_closed: bool = False
     _closed_for: int = 0  # frames the hand has been closed
     _resting: dict[str, Sighting] = field(default_factory=dict)  # container -> last seen whole and standing
+    _let_go: dict[str, float] = field(default_factory=dict)  # prop -> the hand's z where it let go, unseen since
 
     def update(self, rgb, depth, intrinsics, skin: np.ndarray | None = None,
                hand_closed: bool | None = None, hand: np.ndarray | None = None,
@@ -293,6 +294,7 @@ class ObjectLayer:
             seen = self._find(look, owner == index, heights, depth, intrinsics, near_hand)
             if seen is not None:
                 sightings[name] = seen
+                self._let_go.pop(name, None)
                 if seen.partial and name != self.held and self._within(name, seen.position, look):
                     continue  # a sliver's middle is not the prop's: one not moved stays where it was
                 self.positions[name] = seen.position
@@ -333,6 +335,9 @@ class ObjectLayer:
                 self.positions[self.held] = hand_point
             if hand_closed is False:
                 released, self.held = self.held, None
+                where = self.positions.get(released)
+                if where is not None and len(where) == 3:
+                    self._let_go[released] = float(where[2])
                 self._put_down(released)
             return
         if closing and hand_point is not None:
@@ -358,14 +363,19 @@ class ObjectLayer:
                     near.append((distance, name))
             if near:
                 self.held = min(near)[1]
+                self._let_go.pop(self.held, None)
         if self.held is not None and self.held in self.stack:
             self.stack.remove(self.held)
 
     def _top(self, name: str, seen: Sighting | None) -> float:
-        """A prop's top, world z (as the hand's point from depth): as seen now; a stacked cube's
-        level; else where it stands at rest."""
+        """A prop's top, world z (as the hand's point from depth): as seen now; for one let go
+        and not seen since, the hand's height where it let go (a grasp misread as Empty for a
+        frame lets go in the air, and the hand closing again there takes it back); a stacked
+        cube's level; else where it stands at rest."""
         if seen is not None:
             return seen.height + self.geometry.table_height
+        if name in self._let_go:
+            return self._let_go[name]
         if name in self.stack:
             return (self.stack.index(name) + 1) * self.model.cube_size + self.geometry.table_height
         return self.model.props[name].rest_height + self.geometry.table_height
