@@ -33,6 +33,9 @@ takes the hands.
     sensor_matched each training close-up twice: as rendered, and through the sensor fault at
                  exactly the scored level 0.5 (not a recipe: a ceiling on what training on the
                  fault can buy, with the crops as the pipeline cuts them)
+    crease_cut   the luma's dark creases (a 5 x 5 black-hat deeper than 30 grey levels: the
+                 gaps between fingertips, kept in luma at full resolution) taken out of the
+                 skin model's raw mask
 """
 
 from __future__ import annotations
@@ -62,12 +65,13 @@ from testbed.training import gesture_data  # noqa: E402
 from testbed.training.gesture_training import Dataset, shift_and_turn, train  # noqa: E402
 
 REMEDIES = ("baseline", "double_n", "closing", "capacity", "guided_mask", "luma_snap", "sensor_768",
-            "sensor_copies", "sensor_matched")
+            "sensor_copies", "sensor_matched", "crease_cut")
 SCORE_SEED = 7  # bench_perception.GESTURE_SEED
 SENSOR_FAULT = {"sensor": 0.5}
 CLOSING_SHARE = 0.25
 GUIDED_RADIUS, GUIDED_EPS = 2, 4.0  # 5 x 5 windows; eps in grey levels squared
 SNAP_RADIUS, SNAP_WINDOW, SNAP_CONTRAST = 1, 7, 12.0
+CREASE_SIZE, CREASE_DEPTH = 5, 30.0  # pixels; grey levels
 
 
 # ---------------------------------------------------------------------------- close-ups
@@ -171,6 +175,19 @@ def guided_rgb(rgb: np.ndarray, radius: int = GUIDED_RADIUS, eps: float = GUIDED
 def _guided_segment(skin):
     def segment(rgb, metres_per_pixel, gains=None, region=None):
         return skin.segment(guided_rgb(rgb), metres_per_pixel, gains, region)
+    return segment
+
+
+def _crease_segment(skin):
+    """The skin model's raw mask less the dark creases of the luma (a black-hat, a CREASE_SIZE
+    disc, deeper than CREASE_DEPTH grey levels), then its own filtering."""
+    kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (CREASE_SIZE, CREASE_SIZE))
+
+    def segment(rgb, metres_per_pixel, gains=None, region=None):
+        raw = skin.classify(rgb, gains)
+        luma = rgb_to_ycrcb(apply_gains(rgb, gains))[..., 0]
+        crease = cv2.morphologyEx(luma, cv2.MORPH_BLACKHAT, kernel) > CREASE_DEPTH
+        return skin.filtered(raw & ~crease, metres_per_pixel)
     return segment
 
 
@@ -289,7 +306,8 @@ def run_remedy(job) -> tuple[str, dict]:
     name, args = job
     sensor, n = _sensor_of(name), _hands_of(name, args.n)
     frames = _frames(sensor)
-    segment = {"guided_mask": _guided_segment, "luma_snap": _snap_segment}.get(name, lambda s: None)(frames.skin)
+    segment = {"guided_mask": _guided_segment, "luma_snap": _snap_segment,
+               "crease_cut": _crease_segment}.get(name, lambda s: None)(frames.skin)
     started = time.time()
     items = close_ups(args.cache, "train", n, args.seed, sensor, 1)
     if name in ("sensor_copies", "sensor_matched"):
