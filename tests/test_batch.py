@@ -212,3 +212,30 @@ def test_the_backends_load_no_scene_and_no_ray_until_asked():
 
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0 and out.stdout.split("\n")[-2] == "[]", out.stdout + out.stderr
+
+
+def _import_slow_module(folder: str) -> str:
+    """Import a module (written for the test) whose import takes 1 s, then sleep on."""
+    import importlib
+
+    sys.path.insert(0, folder)
+    try:
+        importlib.import_module("slow_to_import_for_the_test")
+    finally:
+        sys.path.remove(folder)
+    time.sleep(30)
+    return "not timed out"
+
+
+def test_a_serial_timeout_waits_for_the_import_it_lands_in(tmp_path):
+    """An alarm raised inside an import can cross a C++ extension's own imports (torch's,
+    through pybind11) and abort the whole process (a sweep's serial job timed out while
+    importing torch, exit -6): the timeout lands once the import is done."""
+    (tmp_path / "slow_to_import_for_the_test.py").write_text(
+        "import time\ntime.sleep(1.0)\nimport sys\nsys.modules[__name__].finished = True\n")
+    pool = SerialPool(0.3)
+    pool.submit(1, _import_slow_module, str(tmp_path))
+    (event,) = pool.wait(0)
+    assert event.kind == "timeout"
+    module = sys.modules.pop("slow_to_import_for_the_test", None)
+    assert module is not None and getattr(module, "finished", False)

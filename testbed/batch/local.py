@@ -32,6 +32,21 @@ def call(fn: Callable, job: Any) -> tuple[str, Any, str]:
         return "raised", f"{type(err).__name__}: {err}", worker_name()
 
 
+IMPORT_GRACE_S = 0.05
+"""A serial job's alarm that lands in an import tries again this much later."""
+
+
+def _importing(frame) -> bool:
+    """Whether the interrupted code is a module being imported (an import's frames are
+    importlib's): an exception raised there may cross a C++ extension's own imports (torch's,
+    through pybind11), which aborts the process instead of unwinding it."""
+    while frame is not None:
+        if frame.f_code.co_filename.startswith("<frozen importlib"):
+            return True
+        frame = frame.f_back
+    return False
+
+
 class _JobTimeout(BaseException):
     """Raised in the serial job that ran past its time (a BaseException, so that a job which
     reports its own errors does not swallow it)."""
@@ -39,7 +54,8 @@ class _JobTimeout(BaseException):
 
 class SerialPool:
     """Each job in this process, one at a time, when the scheduler waits. A job past its time
-    is interrupted by an alarm (in the main thread; elsewhere it runs to its end)."""
+    is interrupted by an alarm (in the main thread; elsewhere it runs to its end), once any
+    import it is in has finished (`_importing`)."""
 
     capacity = 1
 
@@ -62,8 +78,12 @@ class SerialPool:
         running = [True]
 
         def expire(signum, frame):
-            if running[0]:  # not once the job has returned
-                raise _JobTimeout()
+            if not running[0]:  # not once the job has returned
+                return
+            if _importing(frame):  # raised in an import, it can cross C++ (torch's) and abort
+                signal.setitimer(signal.ITIMER_REAL, IMPORT_GRACE_S)
+                return
+            raise _JobTimeout()
 
         if alarm:
             previous = signal.signal(signal.SIGALRM, expire)
