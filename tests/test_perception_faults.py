@@ -449,3 +449,37 @@ def test_a_prop_let_go_for_one_misread_frame_in_the_air_is_taken_back(blue_green
     assert hand_at(0.25, False, "Empty").held is None  # the misread frame
     state = hand_at(0.25, True, "Grip")
     assert state.held == "cube_green" and state.stack == ("cube_blue",)
+
+
+@pytest.mark.parametrize("low, taken", [("over the stack", True), ("25 cm away", False)])
+def test_a_grasp_read_unsure_while_the_hand_rose_is_judged_where_it_closed(blue_green, low, taken):
+    """table_setting/bowl_first, seed 12 at sensor 0.5: the hand closed on the plate while its
+    gesture was read unsure (below observation.CONFIDENT), and the first frame read as a grasp
+    came with the plate lifted 15 cm, over REACH_ABOVE from where the plate rests; the plate was
+    not taken. The reach is judged from the hand's lowest point near it since it was last read
+    open (objects.ObjectLayer._reach_height). Here: read open and unsure at 17 cm over the
+    stack, then read closed at 32 cm over it, and the green cube is taken; low only 25 cm away
+    (a hand that swept in high from elsewhere), it is not."""
+    import copy
+
+    from testbed.perception.faults import SKIN_RGB, metres_per_pixel
+
+    agent, frame = blue_green
+    layer = copy.deepcopy(agent.perception.objects)
+    rgb, depth, disc = _passing_over(agent, frame, SKIN_RGB)
+    table = np.median(frame.depth)
+    away = np.roll(disc, int(round(0.25 / metres_per_pixel(frame))), axis=1)
+
+    def hand_at(mask, height, closed, gesture):
+        d, colours = frame.depth.copy(), frame.rgb.copy()
+        colours[mask] = SKIN_RGB
+        d[mask] = table - height
+        return layer.update(colours, d, frame.intrinsics, skin=mask, hand_closed=closed, hand=mask, gesture=gesture)
+
+    first = disc if low == "over the stack" else away
+    hand_at(first, 0.17, False, "Empty")
+    assert hand_at(first, 0.17, None, "Hold").held is None  # unsure: neither open nor closed
+    assert hand_at(disc, 0.32, None, "Hold").held is None
+    state = hand_at(disc, 0.32, True, "Grip")
+    assert (state.held == "cube_green") is taken
+    assert state.stack == (("cube_blue",) if taken else ("cube_blue", "cube_green"))

@@ -1,6 +1,7 @@
-"""How far above a prop's top the hand is when the object layer sees it take the prop: the
-margin behind `perception/objects.py`'s REACH_ABOVE (12 cm; the occlusion fault's second hand
-passes 30 cm over the table). Runs scenarios without faults, the perception of the scripted
+"""How far above a prop's top the hand is when the object layer sees it take the prop (the
+height the rule judges: the hand's lowest near there since it was last read open,
+`ObjectLayer._reach_height`): the margin behind `perception/objects.py`'s REACH_ABOVE (12 cm;
+the occlusion fault's second hand passes 30 cm over the table). Runs scenarios without faults, the perception of the scripted
 runs, and prints one JSON object: every take, and the largest height above the top.
 
     python tools/grasp_heights.py [SCENARIO.yaml ...]   (default: one scenario of each kind of take)
@@ -37,7 +38,7 @@ def main() -> None:
             top = layer._top(layer.held, sightings.get(layer.held))
             layer.stack = after
             takes.append({"scenario": current, "prop": layer.held, "gesture": gesture,
-                          "above_top_m": round(hand_point[2] - top, 3)})
+                          "above_top_m": round(layer._reach_height(hand_point) - top, 3)})
 
     ObjectLayer._update_held = watched
     passed = {}

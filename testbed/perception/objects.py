@@ -59,8 +59,11 @@ RETRY_FRAMES = 4  # a hand that closed on nothing keeps looking this many frames
 #: A closing hand takes only a prop whose top is at most this far below it (the hand's middle,
 #: from depth): the scripts' grasps close from 0.01 m below to 0.08 m above the prop's top
 #: (`python tools/grasp_heights.py`); a hand passing 30 cm over the table (perception/faults.py's
-#: occluder) reaches nothing under it.
+#: occluder) reaches nothing under it. The hand's height is its lowest near where it is now since
+#: it was last read open (`_reach_height`): a hand read unsure while it closed and rose is judged
+#: where it closed.
 REACH_ABOVE = 0.12
+SINCE_OPEN_FRAMES = 30  # ... looking back at most this many frames
 SEEN_MIN_PIXELS = 4
 TOP_PERCENTILE = 95  # a prop's top: this percentile of its pixels' heights (at set-up and at run time)
 CHROMATIC = 24.0  # a colour this far from grey (|Cr - 128, Cb - 128|) is judged by its chroma's direction
@@ -270,6 +273,7 @@ class ObjectLayer:
     _closed_for: int = 0  # frames the hand has been closed
     _resting: dict[str, Sighting] = field(default_factory=dict)  # container -> last seen whole and standing
     _let_go: dict[str, float] = field(default_factory=dict)  # prop -> the hand's z where it let go, unseen since
+    _since_open: list[tuple] = field(default_factory=list)  # the hand's points since it was last read open
 
     def update(self, rgb, depth, intrinsics, skin: np.ndarray | None = None,
                hand_closed: bool | None = None, hand: np.ndarray | None = None,
@@ -324,6 +328,7 @@ class ObjectLayer:
         Carry: a held prop is where the hand is. Let go: the hand opening. A hand that closed on
         nothing tries again for `RETRY_FRAMES` frames while it stays closed."""
         closing = bool(hand_closed) and not self._was_closed
+        self._remember_hand(hand_point, hand_closed)
         if hand_closed is not None:
             self._was_closed = hand_closed
             self._closed_for = self._closed_for + 1 if hand_closed else 0
@@ -351,7 +356,7 @@ class ObjectLayer:
                 alone = hinted == (name,)  # the gesture is this prop's alone
                 if seen is not None and not seen.touching and not alone:
                     continue  # in plain view and apart from the hand: not taken
-                if hand_point[2] - self._top(name, seen) > REACH_ABOVE:
+                if self._reach_height(hand_point) - self._top(name, seen) > REACH_ABOVE:
                     continue  # the hand is high over it: passing, not taking
                 where = seen.position if seen is not None else self.positions.get(name)
                 if where is None:
@@ -366,6 +371,24 @@ class ObjectLayer:
                 self._let_go.pop(self.held, None)
         if self.held is not None and self.held in self.stack:
             self.stack.remove(self.held)
+
+    def _remember_hand(self, hand_point, hand_closed) -> None:
+        """Keep the hand's points since it was last read open (that frame's included): between
+        it and the first frame read as a grasp, the gesture was unsure (`observation.CONFIDENT`)
+        and the hand may have closed anywhere on the way."""
+        if hand_closed is False:
+            self._since_open.clear()
+        if hand_point is not None:
+            self._since_open.append(hand_point)
+            del self._since_open[:-SINCE_OPEN_FRAMES]
+
+    def _reach_height(self, hand_point) -> float:
+        """The hand's height for REACH_ABOVE: its lowest since it was last read open, among its
+        points within GRASP_REACH of where it is now (a hand that closed low on the plate while
+        read unsure, then rose with it, took it; one that swept in high from elsewhere did not)."""
+        near = [p[2] for p in self._since_open
+                if np.hypot(p[0] - hand_point[0], p[1] - hand_point[1]) < GRASP_REACH]
+        return min([hand_point[2], *near])
 
     def _top(self, name: str, seen: Sighting | None) -> float:
         """A prop's top, world z (as the hand's point from depth): as seen now; for one let go
