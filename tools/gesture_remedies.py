@@ -1,7 +1,7 @@
 """Remedies for the modified CNN under the sensor fault, each tried on the same hands.
 
     python tools/gesture_remedies.py [--n 6000] [--seed 1000] [--score-n 1000] [--jobs 2]
-                                     [--remedies baseline,double_n,...] [--cache DIR] [--parts]
+                                     [--remedies baseline,double_n,...] [--cache DIR] [--parts [PART,...]]
 
 Issue 23 asks the modified CNN for the paper's 97.24 % at the moderate sensor fault (blur,
 read noise, JPEG at quality 60: perception/faults.py). This tool measures what each remedy
@@ -57,7 +57,7 @@ from torch import nn
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from testbed.perception.faults import (  # noqa: E402
-    BLUR_SD_PX, JPEG_BEST, JPEG_SPAN, NOISE_SD, PASS_PERIOD_S, ImageFaults, degrade)
+    PASS_PERIOD_S, ImageFaults, blur, degrade, jpeg_quality, read_noise)
 from testbed.perception.gesture_cnn import GestureCNN, predict  # noqa: E402
 from testbed.perception.images import apply_gains, jpeg, rgb_to_ycrcb  # noqa: E402
 from testbed.perception.weights_store import load_models  # noqa: E402
@@ -260,29 +260,26 @@ def _accuracy(model, frames, scoring, condition: str, segment=None) -> dict:
 
 def sensor_parts(level: float = SENSOR_FAULT["sensor"]) -> dict:
     """Each part of `faults.degrade` at `level` alone, as a function of (rgb, rng)."""
-    quality = int(round(JPEG_BEST - JPEG_SPAN * level))
-
-    def blur(rgb, rng):
-        return cv2.GaussianBlur(rgb, (0, 0), BLUR_SD_PX * level)
-
-    def noise(rgb, rng):
-        return np.clip(rgb.astype(np.float32) + rng.normal(0.0, NOISE_SD * level, rgb.shape), 0, 255).astype(np.uint8)
-
-    return {"blur": blur, "noise": noise, "blur_noise": lambda rgb, rng: noise(blur(rgb, rng), rng),
+    quality = jpeg_quality(level)
+    return {"blur": lambda rgb, rng: blur(rgb, level),
+            "noise": lambda rgb, rng: read_noise(rgb, level, rng),
+            "blur_noise": lambda rgb, rng: read_noise(blur(rgb, level), level, rng),
             "jpeg": lambda rgb, rng: jpeg(rgb, quality),
             "jpeg_444": lambda rgb, rng: jpeg(rgb, quality, full_chroma=True),
             "all": lambda rgb, rng: degrade(rgb, level, rng)}
 
 
-def score_parts(cache: Path, score_n: int) -> dict:
+def score_parts(cache: Path, score_n: int, names: list[str] | None = None) -> dict:
     """The committed modified CNN on the bench's clean close-ups with each part of the sensor
-    fault applied (`sensor_parts`; the noise drawn from (SCORE_SEED, the hand, 3)), beside the
-    clean and the bench's own sensor-0.5 reading."""
+    fault applied (`sensor_parts`, or those of them in `names`; the noise drawn from
+    (SCORE_SEED, the hand, 3)), beside the clean and the bench's own sensor-0.5 reading."""
     frames = _frames(gesture_data.SENSOR)
     model = load_models()[0]["modified"]
     scoring = close_ups(cache, "score", score_n, SCORE_SEED, gesture_data.SENSOR, 1)
     out = {c: _accuracy(model, frames, scoring, c) for c in ("clean", "sensor")}
     for name, part in sensor_parts().items():
+        if names is not None and name not in names:
+            continue
         applied = []
         for k, (label, reads) in enumerate(scoring):
             clean = reads["clean"]
@@ -330,13 +327,18 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=2, help="processes for rendering and for training")
     parser.add_argument("--cache", type=Path, default=Path("/tmp/gesture_remedies"),
                         help="where the rendered close-ups are kept between runs")
-    parser.add_argument("--parts", action="store_true",
-                        help="also score the committed weights under each part of the sensor fault alone")
+    parser.add_argument("--parts", nargs="?", const="all", default=None, metavar="PART,...",
+                        help="also score the committed weights under each part of the sensor fault alone "
+                             "(or only these, of: " + ", ".join(sensor_parts()) + ")")
     args = parser.parse_args()
     remedies = [r.strip() for r in args.remedies.split(",") if r.strip()]
     unknown = [r for r in remedies if r not in REMEDIES]
     if unknown:
         parser.error(f"--remedies: unknown {', '.join(unknown)} (known: {', '.join(REMEDIES)})")
+    part_names = None if args.parts in (None, "all") else [p.strip() for p in args.parts.split(",") if p.strip()]
+    unknown = [p for p in part_names or [] if p not in sensor_parts()]
+    if unknown:
+        parser.error(f"--parts: unknown {', '.join(unknown)} (known: {', '.join(sensor_parts())})")
     started = time.time()
     for sensor in sorted({_sensor_of(r) for r in remedies}):
         for n in sorted({_hands_of(r, args.n) for r in remedies if _sensor_of(r) == sensor}):
@@ -350,7 +352,7 @@ def main() -> None:
     else:
         with mp.get_context("spawn").Pool(args.jobs) as pool:
             results = dict(pool.imap_unordered(run_remedy, work))
-    parts = score_parts(args.cache, args.score_n) if args.parts else None
+    parts = score_parts(args.cache, args.score_n, part_names) if args.parts else None
     print(json.dumps({"n": args.n, "seed": args.seed, "score_n": args.score_n, "score_seed": SCORE_SEED,
                       "fault": SENSOR_FAULT, "render_seconds": round(rendered, 1),
                       "seconds": round(time.time() - started, 1),

@@ -233,11 +233,25 @@ def warp(pose: tuple[float, float, float], mpp: float, rgb: np.ndarray, depth: n
 
 
 def degrade(rgb: np.ndarray, level: float, rng: np.random.Generator) -> np.ndarray:
-    """Blur, read noise and JPEG compression at `level`."""
-    out = cv2.GaussianBlur(rgb, (0, 0), BLUR_SD_PX * level)
-    noisy = out.astype(np.float32) + rng.normal(0.0, NOISE_SD * level, out.shape).astype(np.float32)
-    out = np.clip(noisy, 0, 255).astype(np.uint8)
-    return jpeg(out, int(round(JPEG_BEST - JPEG_SPAN * level)))
+    """Blur, read noise and JPEG compression at `level`, in that order (a sensor's)."""
+    return jpeg(read_noise(blur(rgb, level), level, rng), jpeg_quality(level))
+
+
+def blur(rgb: np.ndarray, level: float) -> np.ndarray:
+    """The sensor fault's lens blur: Gaussian, s.d. BLUR_SD_PX x level (level > 0)."""
+    return cv2.GaussianBlur(rgb, (0, 0), BLUR_SD_PX * level)
+
+
+def read_noise(rgb: np.ndarray, level: float, rng: np.random.Generator) -> np.ndarray:
+    """The sensor fault's read noise: Gaussian, s.d. NOISE_SD x level grey levels, per pixel and
+    channel, drawn from `rng`."""
+    noisy = rgb.astype(np.float32) + rng.normal(0.0, NOISE_SD * level, rgb.shape).astype(np.float32)
+    return np.clip(noisy, 0, 255).astype(np.uint8)
+
+
+def jpeg_quality(level: float) -> int:
+    """The sensor fault's JPEG quality: JPEG_BEST at level 0, JPEG_SPAN lower at level 1."""
+    return int(round(JPEG_BEST - JPEG_SPAN * level))
 
 
 def occluder(time: float, level: float, seed: int) -> tuple[str, float, float, float] | None:
