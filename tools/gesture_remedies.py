@@ -336,9 +336,10 @@ def main() -> None:
     if unknown:
         parser.error(f"--remedies: unknown {', '.join(unknown)} (known: {', '.join(REMEDIES)})")
     part_names = None if args.parts in (None, "all") else [p.strip() for p in args.parts.split(",") if p.strip()]
-    unknown = [p for p in part_names or [] if p not in sensor_parts()]
+    known = list(sensor_parts())
+    unknown = [p for p in part_names or [] if p not in known]
     if unknown:
-        parser.error(f"--parts: unknown {', '.join(unknown)} (known: {', '.join(sensor_parts())})")
+        parser.error(f"--parts: unknown {', '.join(unknown)} (known: {', '.join(known)})")
     started = time.time()
     for sensor in sorted({_sensor_of(r) for r in remedies}):
         for n in sorted({_hands_of(r, args.n) for r in remedies if _sensor_of(r) == sensor}):

@@ -1,8 +1,9 @@
 """How far above a prop's top the hand is when the object layer sees it take the prop (the
 height the rule judges: the hand's lowest near there since it was last read open,
 `ObjectLayer._reach_height`): the margin behind `perception/objects.py`'s REACH_ABOVE (12 cm;
-the occlusion fault's second hand passes 30 cm over the table). Runs scenarios without faults, the perception of the scripted
-runs, and prints one JSON object: every take, and the largest height above the top.
+the occlusion fault's second hand passes 30 cm over the table). Runs scenarios without faults,
+the perception of the scripted runs, and prints one JSON object: every take, and the largest
+height above the top.
 
     python tools/grasp_heights.py [SCENARIO.yaml ...]   (default: one scenario of each kind of take)
 """
