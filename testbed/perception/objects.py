@@ -34,6 +34,7 @@ camera is worse (measured in tools/bench/bench_perception.py's `faults`):
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass, field
 
 import cv2
@@ -273,7 +274,7 @@ class ObjectLayer:
     _closed_for: int = 0  # frames the hand has been closed
     _resting: dict[str, Sighting] = field(default_factory=dict)  # container -> last seen whole and standing
     _let_go: dict[str, float] = field(default_factory=dict)  # prop -> the hand's z where it let go, unseen since
-    _since_open: list[tuple] = field(default_factory=list)  # the hand's points since it was last read open
+    _since_open: deque = field(default_factory=lambda: deque(maxlen=SINCE_OPEN_FRAMES))  # the hand's points since last read open
 
     def update(self, rgb, depth, intrinsics, skin: np.ndarray | None = None,
                hand_closed: bool | None = None, hand: np.ndarray | None = None,
@@ -348,6 +349,7 @@ class ObjectLayer:
         if closing and hand_point is not None:
             hinted = self.grasp_hints.get(gesture, ())
             candidates = [n for n in self.model.props if n in hinted] or list(self.model.props)
+            height = self._reach_height(hand_point)
             near = []
             for name in candidates:
                 if name in self.stack[:-1]:
@@ -356,7 +358,7 @@ class ObjectLayer:
                 alone = hinted == (name,)  # the gesture is this prop's alone
                 if seen is not None and not seen.touching and not alone:
                     continue  # in plain view and apart from the hand: not taken
-                if self._reach_height(hand_point) - self._top(name, seen) > REACH_ABOVE:
+                if height - self._top(name, seen) > REACH_ABOVE:
                     continue  # the hand is high over it: passing, not taking
                 where = seen.position if seen is not None else self.positions.get(name)
                 if where is None:
@@ -380,7 +382,6 @@ class ObjectLayer:
             self._since_open.clear()
         if hand_point is not None:
             self._since_open.append(hand_point)
-            del self._since_open[:-SINCE_OPEN_FRAMES]
 
     def _reach_height(self, hand_point) -> float:
         """The hand's height for REACH_ABOVE: its lowest since it was last read open, among its
