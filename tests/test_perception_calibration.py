@@ -84,3 +84,32 @@ def test_fig5_before_after_pair():
 def test_an_empty_mask_is_a_clear_error():
     with pytest.raises(BadInput, match="a hand in it"):
         hand_pose(np.zeros((50, 50), bool))
+
+
+def _fist_on_a_wide_forearm(size: int = 240) -> np.ndarray:
+    """An overhead view of a closed hand (a fist, narrow) on a forearm wider than it at the
+    wrist (the sleeve's edge, say), fingers up the image: the width rule alone reads it
+    upside down."""
+    img = np.zeros((size, size), np.uint8)
+    cx = size // 2
+    cv2.rectangle(img, (cx - 18, 120), (cx + 18, 230), 1, -1)  # forearm, 11 cm wide
+    cv2.rectangle(img, (cx - 12, 60), (cx + 12, 122), 1, -1)  # the fist, 7 cm
+    return img.astype(bool)
+
+
+def test_the_overhead_frames_working_hand_points_away_from_the_human():
+    """The human sits at the bottom of the overhead frame (hands.AWAY_FROM_HUMAN): the working
+    hand's fingers are its end up the image, whichever end is wider. The sensor fault (JPEG's
+    coarse chroma) narrowed or widened a hand's ends enough to turn 84 of the bench's 2,000
+    reads upside down, and the close-up window was then put on the forearm."""
+    from testbed.perception.hands import working_hand
+    from testbed.perception.skin import SkinMask
+
+    blob = _fist_on_a_wide_forearm()
+    assert hand_pose(blob).axis[1] > 0.9  # alone, the width rule reads it upside down
+    fix = working_hand(SkinMask(blob, blob, (blob,)), MPP)
+    assert fix is not None and fix.pose.axis[1] < -0.9 and fix.pose.tip[1] < 70
+    # across the image the human's side says nothing: the wider end is still the hand
+    sideways = _hand_blob(90)
+    fix = working_hand(SkinMask(sideways, sideways, (sideways,)), MPP)
+    assert fix is not None and fix.pose.axis[0] > 0.9

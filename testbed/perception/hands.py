@@ -3,9 +3,13 @@
 The overhead frame (all of the table, a few millimetres a pixel) shows both hands and
 forearms as skin components. The working hand is the one reaching furthest into the
 workspace (its fingertips furthest from the human's edge of the table, the bottom of the
-image); a resting hand lies at the edge. Once found it is followed: in the next frame, the
-hand within `FOLLOW_M` of it is the working hand, so a second hand passing over the table (the
-occlusion fault's) is not taken for it, nor its pass for the hand's motion. Its close-up is a
+image); a resting hand lies at the edge. Its fingers are the end of its blob that points up
+the image, away from the human (`AWAY_FROM_HUMAN`), whenever the hand lies within 60 degrees of
+that (`calibration.hand_pose`'s `towards`): the width rule alone (the wider end is the hand)
+turns a fist or a hand whose ends JPEG has narrowed upside down. Once found it is followed:
+in the next frame, the hand within `FOLLOW_M` of it is the working hand, so a second hand
+passing over the table (the occlusion fault's) is not taken for it, nor its pass for the
+hand's motion. Its close-up is a
 window of the same camera's high-resolution sensor centred on the hand (a region-of-interest
 readout), so the 50 x 50 crop has enough pixels behind it.
 """
@@ -29,6 +33,9 @@ MIN_SPAN_M = 0.12
 #: The working hand of the last frame is followed to a component whose middle is this close to
 #: where it was (a hand moves at most about 10 cm in a frame at 10 frames a second).
 FOLLOW_M = 0.25
+#: In the overhead frame the human sits at the bottom of the image: the working hand points
+#: away from them, up the image, give or take the reach's yaw (image x right, y down).
+AWAY_FROM_HUMAN = (0.0, -1.0)
 
 
 @dataclass(frozen=True)
@@ -45,10 +52,13 @@ def working_hand(skin: SkinMask, metres_per_pixel: float, near: tuple[float, flo
                  follow: tuple[float, float] | None = None) -> HandFix | None:
     """The working hand's component, or None when no hand-sized skin is in view: the one
     reaching furthest in, or, in a close-up, the one nearest `near` (the window's centre);
-    `towards`: the hand's direction as the overhead frame saw it (`hand_pose`); `follow`: the
+    `towards`: the hand's direction as the overhead frame saw it (`hand_pose`; in the overhead
+    frame itself, by default, AWAY_FROM_HUMAN); `follow`: the
     middle of the last frame's working hand (`HandFix.centre`): the hand nearest it, if one is
     within FOLLOW_M, is the working hand still (the module doc)."""
     length = HAND_LENGTH / metres_per_pixel
+    if near is None and towards is None:
+        towards = AWAY_FROM_HUMAN
     fixes = []
     for component in skin.components:
         pose = hand_pose(component, towards)
