@@ -99,9 +99,10 @@ def _fist_on_a_wide_forearm(size: int = 240) -> np.ndarray:
 
 def test_the_overhead_frames_working_hand_points_away_from_the_human():
     """The human sits at the bottom of the overhead frame (hands.AWAY_FROM_HUMAN): the working
-    hand's fingers are its end up the image, whichever end is wider. The sensor fault (JPEG's
-    coarse chroma) narrowed or widened a hand's ends enough to turn 84 of the bench's 2,000
-    reads upside down, and the close-up window was then put on the forearm."""
+    hand's fingers are its end up the image, whichever end is wider. By the width rule alone,
+    46 of the bench's 1,000 hands were read at sensor 0.5 (JPEG's coarse chroma narrows or
+    widens a hand's ends) the other way from their clean read, and the close-up window was then
+    put on the forearm."""
     from testbed.perception.hands import working_hand
     from testbed.perception.skin import SkinMask
 
