@@ -102,7 +102,7 @@ def test_the_overhead_frames_working_hand_points_away_from_the_human():
     hand's fingers are its end up the image, whichever end is wider. By the width rule alone,
     46 of the bench's 1,000 hands were read at sensor 0.5 (JPEG's coarse chroma narrows or
     widens a hand's ends) the other way from their clean read, and the close-up window was then
-    put on the forearm."""
+    put on the forearm (tools/hand_directions.py)."""
     from testbed.perception.hands import working_hand
     from testbed.perception.skin import SkinMask
 
