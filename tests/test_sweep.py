@@ -414,3 +414,25 @@ def test_the_readme_table_tool_counts_each_scenario_under_each_condition(tmp_pat
     assert "| mean lag a step, all | 0.20 s | 0.20 s |" in lines
     assert "5 rows, seeds 0-1 (2), code c0de" in done.stdout
     assert f"failed: {stack} seed 1 sensor=0.5 noise 0.0" in done.stdout
+
+
+def test_the_table_tool_compares_rows_job_by_job_with_another_codes(tmp_path):
+    """tools/sweep_table.py --against: rows of the same job are the same but for the code and
+    the worker, differ only in a step's lag, or differ otherwise (named with the field)."""
+    def row(seed, code, lag=(0.1, 0.3), passed=True, wall=1.0):
+        return {"code": code, "file": "tasks/cube_stacking/scenarios/fig10.yaml", "seed": seed, "noise": 0.0,
+                "fault": "", "passed": passed, "error": None, "first_failure": None, "lag_s": list(lag),
+                "digest": "d", "method": "irl", "run": {"wall_s": wall}}
+    new, old = tmp_path / "new", tmp_path / "old"
+    for folder, rows in ((new, [row(0, "n3w", wall=2.0), row(1, "n3w", lag=(0.2, 0.3)), row(2, "n3w", passed=False),
+                                row(3, "n3w")]),
+                         (old, [row(0, "01d"), row(1, "01d"), row(2, "01d")])):
+        folder.mkdir()
+        (folder / "results.jsonl").write_text("".join(json.dumps(r) + "\n" for r in rows))
+    done = subprocess.run([sys.executable, "tools/sweep_table.py", str(new), "--against", str(old), "--json"],
+                          capture_output=True, text=True, cwd=Path(__file__).resolve().parents[1], timeout=60)
+    assert done.returncode == 0, done.stderr
+    against = json.loads(done.stdout)["against"]
+    assert (against["matched"], against["only_here"], against["same"], against["lags_only"]) == (3, 1, 1, 1)
+    assert against["other"] == ["tasks/cube_stacking/scenarios/fig10.yaml seed 2  noise 0.0: passed"]
+    assert against["mean_lag_s"] == [0.217, 0.2]

@@ -1,6 +1,6 @@
 """README's pass-rate table from sweep folders: one row per scenario, one column per condition.
 
-    python tools/sweep_table.py sweeps/faults sweeps/noise10 [--json]
+    python tools/sweep_table.py sweeps/faults sweeps/noise10 [--against OLD ...] [--json]
 
 Reads each folder's `results.jsonl` (rows of `testbed sweep`), sums them up with
 `testbed.sweep.summary` (the same cells as the sweep's own summary), and prints a Markdown
@@ -8,6 +8,12 @@ table: a cell is `passed/runs` (with `, N errors` where some runs did not finish
 a condition (an image fault and its level, or a reading-noise rate), the last rows are every
 scenario pooled and the mean lag a step. It also says which code made the rows (their `code`
 digests) and which seeds they hold, so a table is not quoted from a mix without saying so.
+
+`--against OLD ...` compares the rows with those of other folders (another code's sweep of the
+same jobs): rows of the same job (file, seed, fault, noise) are matched and sorted into the same
+field for field (but for `code` and `run`, which name the code and the worker), different only
+in a step's lag (`lag_s`), or different otherwise (listed, with the fields that differ), with
+the mean lag a step of the matched rows on each side.
 """
 
 from __future__ import annotations
@@ -73,15 +79,52 @@ def provenance(rows: list[dict]) -> dict:
             "errors": [f"{r['file']} seed {r['seed']}: {r['error']}" for r in rows if r.get("error")]}
 
 
+#: Fields that name the code and the worker, not what the run did.
+NOT_COMPARED = ("code", "run")
+
+
+def job_of(row: dict) -> tuple:
+    return (row["file"], int(row["seed"]), row.get("fault") or "", float(row["noise"]))
+
+
+def mean_lag(rows: list[dict]) -> float | None:
+    lags = [lag for r in rows for lag in (r.get("lag_s") or []) if lag is not None]
+    return sum(lags) / len(lags) if lags else None
+
+
+def compare(rows: list[dict], old: list[dict]) -> dict:
+    """`rows` against `old`, job by job (the module doc)."""
+    before = {job_of(r): r for r in old}
+    same, lags_only, other = [], [], []
+    matched = [(r, before[job_of(r)]) for r in rows if job_of(r) in before]
+    for new, was in matched:
+        fields = sorted(k for k in set(new) | set(was) if k not in NOT_COMPARED and new.get(k) != was.get(k))
+        if not fields:
+            same.append(new)
+        elif fields == ["lag_s"]:
+            lags_only.append(new)
+        else:
+            other.append(f"{new['file']} seed {new['seed']} {new.get('fault') or ''} noise {new['noise']}: "
+                         + ", ".join(fields))
+    lag = [mean_lag([n for n, _ in matched]), mean_lag([w for _, w in matched])]
+    return {"matched": len(matched), "only_here": len(rows) - len(matched), "same": len(same),
+            "lags_only": len(lags_only), "other": other,
+            "mean_lag_s": [None if x is None else round(x, 3) for x in lag]}
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("folders", nargs="+", type=Path, help="sweep results folders (--out)")
+    parser.add_argument("--against", nargs="+", type=Path, default=None, metavar="OLD",
+                        help="compare the rows, job by job, with those of these folders")
     parser.add_argument("--json", action="store_true", help="print the provenance and the table as JSON")
     args = parser.parse_args()
     rows = rows_of(args.folders)
     if not rows:
         raise SystemExit("no rows in " + ", ".join(map(str, args.folders)))
     table, made = markdown(rows), provenance(rows)
+    if args.against:
+        made["against"] = compare(rows, rows_of(args.against))
     if args.json:
         print(json.dumps({**made, "table": table}, indent=1))
         return
@@ -91,6 +134,14 @@ def main() -> None:
         print("failed:", line)
     for line in made["errors"]:
         print("error:", line)
+    if args.against:
+        c = made["against"]
+        lag = " against ".join("-" if x is None else f"{x:.3f} s" for x in c["mean_lag_s"])
+        print(f"\nagainst {', '.join(map(str, args.against))}: {c['matched']} jobs in both ({c['only_here']} only here): "
+              f"{c['same']} the same field for field, {c['lags_only']} differ only in lags, {len(c['other'])} otherwise; "
+              f"mean lag a step {lag}")
+        for line in c["other"]:
+            print("differs:", line)
 
 
 if __name__ == "__main__":
