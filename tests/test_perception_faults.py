@@ -483,3 +483,45 @@ def test_a_grasp_read_unsure_while_the_hand_rose_is_judged_where_it_closed(blue_
     state = hand_at(disc, 0.32, True, "Grip")
     assert (state.held == "cube_green") is taken
     assert state.stack == (("cube_blue",) if taken else ("cube_blue", "cube_green"))
+
+
+@pytest.mark.parametrize("moved, taken", [(0.0, True), (0.06, False)])
+def test_a_hand_closed_on_nothing_keeps_looking_while_it_stays_where_it_closed(blue_green, moved, taken):
+    """table_setting/bowl_first and cup_first, seed 14 at sensor 0.5: the pinch on the plate
+    (Spoon, the plate's gesture) was read GripTrans for five frames, which takes nothing in
+    plain view, and Spoon only then: past RETRY_FRAMES, so the plate was never taken. A hand
+    closed on nothing keeps looking while it stays within objects.STILL_REACH of where it
+    closed. Here a hand closes 10 cm beside the stack, read Grip (no prop's own) for six frames,
+    then Hold, made the green cube's gesture: still there, it takes the cube; moved 6 cm along,
+    it does not (passing, not grasping)."""
+    import copy
+
+    import cv2
+
+    from testbed.perception.faults import SKIN_RGB, metres_per_pixel
+
+    agent, frame = blue_green
+    layer = copy.deepcopy(agent.perception.objects)
+    layer.grasp_hints = {"Hold": ("cube_green",)}
+    mpp = metres_per_pixel(frame)
+    col, row = frame.intrinsics.project(np.array([layer.positions["cube_blue"]]))[0]
+    table = np.median(frame.depth)
+
+    def hand(offset):
+        mask = np.zeros(frame.rgb.shape[:2], np.uint8)
+        cv2.circle(mask, (int(round(col + offset / mpp)), int(round(row))), int(0.03 / mpp), 1, -1)
+        return mask.astype(bool)
+
+    def hand_at(mask, closed, gesture):
+        d, colours = frame.depth.copy(), frame.rgb.copy()
+        colours[mask] = SKIN_RGB
+        d[mask] = table - 0.08
+        return layer.update(colours, d, frame.intrinsics, skin=mask, hand_closed=closed, hand=mask, gesture=gesture)
+
+    beside = hand(0.10)
+    hand_at(beside, False, "Empty")
+    for _ in range(6):
+        assert hand_at(beside, True, "Grip").held is None  # the cubes are in plain view, apart from it
+    state = hand_at(hand(0.10 + moved), True, "Hold")
+    assert (state.held == "cube_green") is taken
+    assert state.stack == (("cube_blue",) if taken else ("cube_blue", "cube_green"))

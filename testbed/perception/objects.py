@@ -57,6 +57,7 @@ GRASP_REACH = 0.12  # a closing hand takes a prop whose middle is this close to 
 TOUCH_REACH = 0.025  # a prop's pixels this close to the fingers and palm touch it (blur leaves a gap of mixed pixels)
 HINTED_REACH = 0.2  # ... or this close, if the gesture is the one for that prop (a spoon is long)
 RETRY_FRAMES = 4  # a hand that closed on nothing keeps looking this many frames (see _update_held)
+STILL_REACH = 0.05  # ... and for as long as it stays closed this close to where it closed
 #: A closing hand takes only a prop whose top is at most this far below it (the hand's middle,
 #: from depth): the scripts' grasps close from 0.01 m below to 0.08 m above the prop's top
 #: (`python tools/grasp_heights.py`); a hand passing 30 cm over the table (perception/faults.py's
@@ -272,6 +273,7 @@ class ObjectLayer:
     grasp_hints: dict[str, tuple[str, ...]] = field(default_factory=dict)  # gesture -> the props it takes
     _was_closed: bool = False
     _closed_for: int = 0  # frames the hand has been closed
+    _closed_at: tuple | None = None  # the hand's point in the first frame it was read closed
     _resting: dict[str, Sighting] = field(default_factory=dict)  # container -> last seen whole and standing
     _let_go: dict[str, float] = field(default_factory=dict)  # prop -> the hand's z where it let go, unseen since
     _since_open: deque = field(default_factory=lambda: deque(maxlen=SINCE_OPEN_FRAMES))  # the hand's points since last read open
@@ -327,15 +329,21 @@ class ObjectLayer:
         gesture that several props share narrows it to them, reaching as far as their grips). Only
         a closing hand takes things here (no robot or bear in a human's task moves a prop).
         Carry: a held prop is where the hand is. Let go: the hand opening. A hand that closed on
-        nothing tries again for `RETRY_FRAMES` frames while it stays closed."""
+        nothing tries again, with each frame's gesture, while it stays closed: for `RETRY_FRAMES`
+        frames, and for as long as it stays within `STILL_REACH` of where it closed (a pinch on
+        the plate read as GripTrans under JPEG for five frames, then as Spoon, the plate's: the
+        hand had not moved, and the plate is taken then)."""
         closing = bool(hand_closed) and not self._was_closed
         self._remember_hand(hand_point, hand_closed)
         if hand_closed is not None:
             self._was_closed = hand_closed
             self._closed_for = self._closed_for + 1 if hand_closed else 0
+            if self._closed_for <= 1:
+                self._closed_at = hand_point if hand_closed else None
         # a hand still closing is often read as another grasp (Hold before GripTrans): a hand
-        # that closed on nothing keeps looking for a few frames, with each frame's gesture
-        closing = closing or (bool(hand_closed) and self.held is None and self._closed_for <= RETRY_FRAMES)
+        # that closed on nothing keeps looking, with each frame's gesture
+        closing = closing or (bool(hand_closed) and self.held is None
+                              and (self._closed_for <= RETRY_FRAMES or self._still(hand_point)))
         if self.held is not None:
             if hand_point is not None:
                 self.positions[self.held] = hand_point
@@ -373,6 +381,12 @@ class ObjectLayer:
                 self._let_go.pop(self.held, None)
         if self.held is not None and self.held in self.stack:
             self.stack.remove(self.held)
+
+    def _still(self, hand_point) -> bool:
+        """The hand is within STILL_REACH (across the table) of where it was first read closed."""
+        at = self._closed_at
+        return (at is not None and hand_point is not None
+                and float(np.hypot(hand_point[0] - at[0], hand_point[1] - at[1])) < STILL_REACH)
 
     def _remember_hand(self, hand_point, hand_closed) -> None:
         """Keep the hand's points since it was last read open (that frame's included): between
