@@ -10,7 +10,7 @@ scenario pooled and the mean lag a step. It also says which code made the rows (
 digests) and which seeds they hold, so a table is not quoted from a mix without saying so.
 
 `--against OLD ...` compares the rows with those of other folders (another code's sweep of the
-same jobs): rows of the same job (file, seed, fault, noise) are matched and sorted into the same
+same jobs): rows of the same job (`sweep.grid.key_of`: file, predictor, noise, fault, seed) are matched and sorted into the same
 field for field (but for `code` and `run`, which name the code and the worker), different only
 in a step's lag (`lag_s`), or different otherwise (listed, with the fields that differ), with
 the mean lag a step of the matched rows on each side.
@@ -26,6 +26,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from testbed.sweep.grid import key_of  # noqa: E402
 from testbed.sweep.results import FILE, read_rows  # noqa: E402
 from testbed.sweep.summary import pooled, summarise  # noqa: E402
 
@@ -74,8 +75,7 @@ def provenance(rows: list[dict]) -> dict:
     seeds = sorted({int(r["seed"]) for r in rows})
     return {"rows": len(rows), "codes": sorted({str(r.get("code")) for r in rows}),
             "seeds": f"{seeds[0]}-{seeds[-1]} ({len(seeds)})" if seeds else "none",
-            "failed": [f"{r['file']} seed {r['seed']} {r.get('fault') or ''} noise {r['noise']}"
-                       for r in rows if not r.get("error") and not r["passed"]],
+            "failed": [job_label(r) for r in rows if not r.get("error") and not r["passed"]],
             "errors": [f"{r['file']} seed {r['seed']}: {r['error']}" for r in rows if r.get("error")]}
 
 
@@ -83,8 +83,9 @@ def provenance(rows: list[dict]) -> dict:
 NOT_COMPARED = ("code", "run")
 
 
-def job_of(row: dict) -> tuple:
-    return (row["file"], int(row["seed"]), row.get("fault") or "", float(row["noise"]))
+def job_label(row: dict) -> str:
+    """A row's job in words, for the lists of failures and differences."""
+    return f"{row['file']} seed {row['seed']} {row.get('fault') or ''} noise {row['noise']}"
 
 
 def mean_lag(rows: list[dict]) -> float | None:
@@ -94,21 +95,21 @@ def mean_lag(rows: list[dict]) -> float | None:
 
 def compare(rows: list[dict], old: list[dict]) -> dict:
     """`rows` against `old`, job by job (the module doc)."""
-    before = {job_of(r): r for r in old}
-    same, lags_only, other = [], [], []
-    matched = [(r, before[job_of(r)]) for r in rows if job_of(r) in before]
+    before = {key_of(r): r for r in old}
+    matched = [(r, before[key_of(r)]) for r in rows if key_of(r) in before]
+    same = lags_only = 0
+    other = []
     for new, was in matched:
         fields = sorted(k for k in set(new) | set(was) if k not in NOT_COMPARED and new.get(k) != was.get(k))
         if not fields:
-            same.append(new)
+            same += 1
         elif fields == ["lag_s"]:
-            lags_only.append(new)
+            lags_only += 1
         else:
-            other.append(f"{new['file']} seed {new['seed']} {new.get('fault') or ''} noise {new['noise']}: "
-                         + ", ".join(fields))
+            other.append(f"{job_label(new)}: " + ", ".join(fields))
     lag = [mean_lag([n for n, _ in matched]), mean_lag([w for _, w in matched])]
-    return {"matched": len(matched), "only_here": len(rows) - len(matched), "same": len(same),
-            "lags_only": len(lags_only), "other": other,
+    return {"matched": len(matched), "only_here": len(rows) - len(matched), "same": same,
+            "lags_only": lags_only, "other": other,
             "mean_lag_s": [None if x is None else round(x, 3) for x in lag]}
 
 
