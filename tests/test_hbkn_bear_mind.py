@@ -193,6 +193,50 @@ def test_the_observer_ignores_a_motion_it_is_told_to():
     assert found == [] and any("ignored" in line for line in observer.log)
 
 
+def _palm_path(legs) -> list[np.ndarray]:
+    """The right palm along `legs`, each (point, seconds) a move there at even speed, or a rest
+    where it is when the point is None."""
+    out, here = [], np.array(REST["hand_right"], float)
+    for point, seconds in legs:
+        n = int(round(seconds * RATE))
+        goal = here if point is None else np.array(point, float)
+        out += [here + (goal - here) * (i + 1) / n for i in range(n)]
+        here = goal
+    return out
+
+
+def _observe(path) -> tuple[HumanObserver, list]:
+    observer = HumanObserver([*REST, "ball"], ["ball"], RATE)
+    found = []
+    for k, palm in enumerate(path):
+        found += observer.push(MarkerSample((k + 1) / RATE, {"hand_right": palm,
+                                                             "hand_left": np.array(REST["hand_left"]),
+                                                             "ball": np.array(BALL)}))
+    return observer, found
+
+
+def test_a_palm_only_going_home_is_no_behaviour():
+    """A person holds a point in front of the ball for longer than the segmenter's pause, then
+    sends the palm home (the seat's rest key): one behaviour, the point; the way home is none."""
+    point = (0.28, 0.2, 0.88)  # 25 cm in front of the ball
+    observer, found = _observe(_palm_path([(None, 1.0), (point, 1.2), (None, 2.5), (REST["hand_right"], 1.2),
+                                           (None, 2.5)]))
+    assert len(found) == 1 and found[0].accepted and found[0].target == "ball"
+    assert found[0].time < 5.0  # the way out, cut at the held point
+    assert any("going home" in line for line in observer.log)
+    assert observer.hands_home() and not observer.human_active
+
+
+def test_a_behaviour_from_a_held_point_that_ends_at_home_is_still_one():
+    """From the held point the palm first sweeps 20 cm further out, then comes home: that cut is a
+    behaviour (it went further from home than where it set off), not the way home."""
+    point, further = (0.28, 0.2, 0.88), (0.28, 0.4, 0.88)
+    observer, found = _observe(_palm_path([(None, 1.0), (point, 1.2), (None, 2.5), (further, 0.6),
+                                           (REST["hand_right"], 1.4), (None, 2.5)]))
+    assert len(found) == 2 and all(item.target == "ball" for item in found)
+    assert not any("going home" in line for line in observer.log)
+
+
 def test_one_time_step_per_step_seconds_whatever_the_loop_rate(tmp_path):
     mind = BearMind("p1", HBKNStore(tmp_path), ["ball"], [*REST, "ball"], RATE, 0.0)
     body = BearBody(False, None, None, lambda p, c: True)

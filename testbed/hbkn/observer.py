@@ -10,7 +10,8 @@ its vision system (Fig. 1). `HumanObserver` takes the tracker's samples (the con
 - cuts of the palms' trajectories at pauses (testbed/hbkn/segment.py), each recognised by DTW
   against the bear's own recorded behaviours (testbed/hbkn/templates.py). A cut whose hand
   came nearer to some other prop than to the bear's toys, or stayed further than GATE from
-  them (the human making coffee on the same table), is not addressed to the bear.
+  them (the human making coffee on the same table), is not addressed to the bear; a cut that
+  only brings the palms back home (`way_home`) is no behaviour at all.
 
 It does not decide anything (testbed/hbkn/bear_mind.py does) and never sees a simulator:
 samples in, recognised behaviours out. Testable on hand-written samples.
@@ -31,6 +32,7 @@ from testbed.hbkn.templates import BehaviourRecognizer, nearest_object
 
 GATE = 0.5  # m: a behaviour addressed to the bear comes at least this close to one of its toys
 HOME_RADIUS = 0.08  # m: a palm this close to where it first rested is back at rest
+HOME_DETOUR = 0.03  # m: how much further from home than where it set off a palm on its way home goes
 HELD_LIFT = 0.03  # m above its resting height, near a palm: the object is in the human's hand
 HELD_REACH = 0.13  # m: how near a palm an object in the human's hand is
 BUFFER_SECONDS = 40.0  # recent samples kept, for the objects' tracks during a cut
@@ -113,6 +115,9 @@ class HumanObserver:
             self._ignored += 1
             self.log.append(f"{end:.1f}s: the human's motion {start:.1f}-{end:.1f}s is not a behaviour (ignored)")
             return None
+        if self.way_home(hands):
+            self.log.append(f"{end:.1f}s: the human's hand going home {start:.1f}-{end:.1f}s is not a behaviour")
+            return None
         near = nearest_object(acting, [tracks[n] for n in props]) if props else None
         nearest = props[near] if near is not None else None
         toys = [n for n in self.toys if n in tracks]
@@ -152,6 +157,29 @@ class HumanObserver:
         """Are the human's palms back where they rest (within HOME_RADIUS of where first seen)?"""
         return all(np.linalg.norm(self.last_seen[h] - self.home[h]) < HOME_RADIUS
                    for h in self.home if h in self.last_seen)
+
+    def way_home(self, hands: np.ndarray) -> bool:
+        """Is a cut (rows of both palms, PALMS' order) only the palms going back home? Every
+        palm with a home ends within HOME_RADIUS of it, one of them set off further away, and
+        none went more than HOME_DETOUR further from home than where it set off.
+
+        A script's behaviour sets off from home and comes back to it in one cut. A person in the
+        seat who holds a behaviour's end (a point held) for longer than the segmenter's pause
+        cuts it there, and the way back (the rest key) is a cut of its own, which DTW would
+        otherwise read as the nearest behaviour (a throw)."""
+        set_off = False
+        for k, palm in enumerate(PALMS):
+            if palm not in self.home:
+                continue
+            track = hands[:, 3 * k:3 * k + 3]
+            seen = track[~np.isnan(track).any(axis=1)]
+            if len(seen) == 0:
+                continue
+            away = np.linalg.norm(seen - self.home[palm], axis=1)
+            if away[-1] >= HOME_RADIUS or away.max() > away[0] + HOME_DETOUR:
+                return False
+            set_off = set_off or away[0] >= HOME_RADIUS
+        return set_off
 
     def held_by_human(self, obj: str) -> bool:
         """Is the object near a palm and lifted above where it rested?"""
