@@ -43,11 +43,13 @@ class HandPose:
 def hand_pose(mask: np.ndarray, towards: tuple[float, float] | None = None) -> HandPose:
     """Centre of gravity and principal axis of a binary blob (eq. of image moments).
 
-    The axis points from the forearm to the fingers: to the wider end of the blob, or, when
-    `towards` is given (that direction as another view of the same hand saw it: the
-    overhead frame, which shows the forearm, for its close-up), the end it points to. A
-    close-up of a raised hand may show little forearm, and a spread thumb makes the palm's
-    end as wide as the fingers' (the width rule then read an open hand upside down)."""
+    The axis points from the forearm to the fingers. When `towards` is given and the blob's
+    axis lies within 60 degrees of it (either way), the end it points to: for a close-up, the
+    direction the overhead frame, which shows the forearm, saw the hand in; for the overhead
+    frame, away from the human (`hands.AWAY_FROM_HUMAN`). Otherwise the wider end of the blob
+    (the width rule; a tie goes up the image). A close-up of a raised hand may show little
+    forearm, and a spread thumb makes the palm's end as wide as the fingers' (the width rule
+    alone then read an open hand upside down)."""
     if mask.ndim != 2 or not mask.any():
         raise BadInput("hand mask", Problem("", "a 2-D mask with a hand in it", f"shape {mask.shape}, "
                                             f"{int(mask.sum())} pixels"))

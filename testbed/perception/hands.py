@@ -9,9 +9,8 @@ that (`calibration.hand_pose`'s `towards`): the width rule alone (the wider end 
 turns a fist or a hand whose ends JPEG has narrowed upside down. Once found it is followed:
 in the next frame, the hand within `FOLLOW_M` of it is the working hand, so a second hand
 passing over the table (the occlusion fault's) is not taken for it, nor its pass for the
-hand's motion. Its close-up is a
-window of the same camera's high-resolution sensor centred on the hand (a region-of-interest
-readout), so the 50 x 50 crop has enough pixels behind it.
+hand's motion. Its close-up is a window of the same camera's high-resolution sensor centred on
+the hand (a region-of-interest readout), so the 50 x 50 crop has enough pixels behind it.
 """
 
 from __future__ import annotations

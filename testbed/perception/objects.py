@@ -330,9 +330,9 @@ class ObjectLayer:
         a closing hand takes things here (no robot or bear in a human's task moves a prop).
         Carry: a held prop is where the hand is. Let go: the hand opening. A hand that closed on
         nothing tries again, with each frame's gesture, while it stays closed: for `RETRY_FRAMES`
-        frames, and for as long as it stays within `STILL_REACH` of where it closed (a pinch on
-        the plate read as GripTrans under JPEG for five frames, then as Spoon, the plate's: the
-        hand had not moved, and the plate is taken then)."""
+        frames, and for as long as it stays within `STILL_REACH` of where it closed (a grasp
+        read as a gesture that takes nothing there for a few frames, under a bad camera, and
+        then as its prop's: the hand has not moved, so the prop is taken then)."""
         closing = bool(hand_closed) and not self._was_closed
         self._remember_hand(hand_point, hand_closed)
         if hand_closed is not None:
