@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from testbed.errors import BadInput
-from testbed.perception.calibration import SIZE, before_after, calibrate, hand_pose
+from testbed.perception.calibration import SIZE, before_after, calibrate, hand_pose, warp_to_neutral
 
 MPP = 0.003  # metres per pixel
 
@@ -34,6 +34,22 @@ def test_a_turned_hand_comes_back_to_neutral(angle):
     # fingers up: the wide hand in the top third, the narrow forearm in the bottom third
     widths = (crop > 0.5).sum(axis=1)
     assert widths[: SIZE // 3].max() > widths[-5:].max()
+
+
+def test_an_image_on_the_masks_pixels_is_cut_out_as_the_mask_is():
+    """`warp_to_neutral` moves any image on the mask's pixels as `calibrate` moves the mask:
+    the mask itself gives the calibrated crop, and an image that rises along the hand's axis
+    comes out rising towards the fingertips (the top of the crop)."""
+    blob = _hand_blob(35)
+    crop, pose = calibrate(blob, MPP)
+    assert np.array_equal(warp_to_neutral(blob, pose, MPP), crop)
+    ys, xs = np.indices(blob.shape)
+    along = (xs - pose.centre[0]) * pose.axis[0] + (ys - pose.centre[1]) * pose.axis[1]
+    ramp = np.clip(0.5 + along / 200.0, 0.0, 1.0) * blob
+    warped = warp_to_neutral(ramp, pose, MPP)
+    assert np.all(warped <= crop + 1e-6)  # nothing off the hand
+    rows = [warped[r][crop[r] > 0.99].mean() for r in (12, 37)]
+    assert rows[0] > rows[1] + 0.05  # brighter towards the fingertips, up the crop
 
 
 def test_the_wider_end_is_the_hand_whichever_way_the_axis_points():

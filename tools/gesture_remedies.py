@@ -1,6 +1,6 @@
 """Remedies for the modified CNN under the sensor fault, each tried on the same hands.
 
-    python tools/gesture_remedies.py [--n 6000] [--seed 1000] [--score-n 1000] [--jobs 2]
+    python tools/gesture_remedies.py [--n 6000] [--seed 1000] [--train-seed S] [--score-n 1000] [--jobs 2]
                                      [--remedies baseline,double_n,...] [--cache DIR] [--parts [PART,...]]
 
 Issue 23 asks the modified CNN for the paper's 97.24 % at the moderate sensor fault (blur,
@@ -9,7 +9,7 @@ buys there. The training close-ups of `testbed gestures train --n N --seed S` (t
 hands, lamps and randomised cameras, `gesture_data.render_samples`' chunks) and the bench's
 hands (`bench_perception.py`'s seed 7, clean and at sensor 0.5, as its gesture columns
 read them) are rendered once and kept in `--cache`; each remedy then cuts its training crops
-from those close-ups, trains a modified CNN (seed S, the committed epochs) and scores it on
+from those close-ups, trains a modified CNN (seed S or `--train-seed`, the committed epochs) and scores it on
 the bench's hands, a hand not found counting as wrong. Prints one JSON object.
 `--parts` also scores the committed weights on the bench's clean close-ups with each part of
 the sensor fault alone, at level 0.5 (blur, read noise, both, JPEG, and JPEG keeping the chroma
@@ -36,6 +36,10 @@ takes the hands.
     crease_cut   the luma's dark creases (a 5 x 5 black-hat deeper than 30 grey levels: the
                  gaps between fingertips, kept in luma at full resolution) taken out of the
                  skin model's raw mask
+    luma_inside  the network reads the hand's luma inside its mask (Y over LUMA_SPAN times the
+                 hand's median Y, clipped to 1; 0 off the hand), calibrated as the mask is,
+                 not the binary mask: not the paper's input (it reads the binarised hand), a
+                 measure of what the mask loses
 """
 
 from __future__ import annotations
@@ -56,22 +60,25 @@ from torch import nn
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
+from testbed.perception.calibration import calibrate, warp_to_neutral  # noqa: E402
 from testbed.perception.faults import (  # noqa: E402
     PASS_PERIOD_S, ImageFaults, blur, degrade, jpeg_quality, read_noise)
 from testbed.perception.gesture_cnn import GestureCNN, predict  # noqa: E402
+from testbed.perception.hands import working_hand  # noqa: E402
 from testbed.perception.images import apply_gains, jpeg, rgb_to_ycrcb  # noqa: E402
 from testbed.perception.weights_store import load_models  # noqa: E402
 from testbed.training import gesture_data  # noqa: E402
 from testbed.training.gesture_training import Dataset, shift_and_turn, train  # noqa: E402
 
 REMEDIES = ("baseline", "double_n", "closing", "capacity", "guided_mask", "luma_snap", "sensor_768",
-            "sensor_copies", "sensor_matched", "crease_cut")
+            "sensor_copies", "sensor_matched", "crease_cut", "luma_inside")
 SCORE_SEED = 7  # bench_perception.GESTURE_SEED
 SENSOR_FAULT = {"sensor": 0.5}
 CLOSING_SHARE = 0.25
 GUIDED_RADIUS, GUIDED_EPS = 2, 4.0  # 5 x 5 windows; eps in grey levels squared
 SNAP_RADIUS, SNAP_WINDOW, SNAP_CONTRAST = 1, 7, 12.0
 CREASE_SIZE, CREASE_DEPTH = 5, 30.0  # pixels; grey levels
+LUMA_SPAN = 1.3  # luma_inside: the hand's median luma is 1 / LUMA_SPAN in the crop
 
 
 # ---------------------------------------------------------------------------- close-ups
@@ -217,6 +224,20 @@ def _snap_segment(skin):
     return segment
 
 
+def _luma_inside_crop(frames, close):
+    """The close-up's hand as `crop_of` cuts it, but its luma inside the mask (the remedy
+    `luma_inside`): None where no hand is found."""
+    middle = (close.rgb.shape[1] / 2, close.rgb.shape[0] / 2)
+    near = working_hand(frames.skin.segment(close.rgb, frames.window_mpp, close.gains), frames.window_mpp,
+                        middle, close.axis)
+    if near is None:
+        return None
+    _, pose = calibrate(near.mask, frames.window_mpp, towards=near.pose.axis)
+    luma = rgb_to_ycrcb(apply_gains(close.rgb, close.gains))[..., 0].astype(np.float32)
+    scale = LUMA_SPAN * max(float(np.median(luma[near.mask])), 1.0)
+    return warp_to_neutral(np.clip(luma / scale, 0.0, 1.0) * near.mask, pose, frames.window_mpp)
+
+
 def _closing_augment(batch: torch.Tensor, generator: torch.Generator) -> torch.Tensor:
     out = shift_and_turn(batch, generator)
     merge = torch.rand(out.shape[0], generator=generator) < CLOSING_SHARE
@@ -239,10 +260,12 @@ def _with_sensor_copies(items: list, seed: int, level: float | None) -> list:
     return items + copies
 
 
-def _crops(frames, items, segment=None) -> Dataset:
+def _crops(frames, items, segment=None, cut=None) -> Dataset:
+    """The items' crops (`crop_of`, with `segment`; or `cut(frames, close)`), a hand not found
+    counted as missing."""
     crops, labels, missing = [], [], 0
     for label, close in items:
-        crop = None if close is None else frames.crop_of(close, segment)
+        crop = None if close is None else (cut(frames, close) if cut else frames.crop_of(close, segment))
         if crop is None:
             missing += 1
             continue
@@ -251,8 +274,8 @@ def _crops(frames, items, segment=None) -> Dataset:
     return Dataset(np.asarray(crops, np.float32).reshape(-1, 50, 50), np.asarray(labels, np.int64), missing)
 
 
-def _accuracy(model, frames, scoring, condition: str, segment=None) -> dict:
-    data = _crops(frames, [(label, reads[condition]) for label, reads in scoring], segment)
+def _accuracy(model, frames, scoring, condition: str, segment=None, cut=None) -> dict:
+    data = _crops(frames, [(label, reads[condition]) for label, reads in scoring], segment, cut)
     right = int((predict(model, data.crops)[0] == data.labels).sum()) if len(data.labels) else 0
     n = len(data.labels) + data.missing
     return {"accuracy": round(right / n, 4), "missing": data.missing, "n": n}
@@ -305,16 +328,18 @@ def run_remedy(job) -> tuple[str, dict]:
     frames = _frames(sensor)
     segment = {"guided_mask": _guided_segment, "luma_snap": _snap_segment,
                "crease_cut": _crease_segment}.get(name, lambda s: None)(frames.skin)
+    cut = _luma_inside_crop if name == "luma_inside" else None
     started = time.time()
     items = close_ups(args.cache, "train", n, args.seed, sensor, 1)
     if name in ("sensor_copies", "sensor_matched"):
         items = _with_sensor_copies(items, args.seed, None if name == "sensor_copies" else SENSOR_FAULT["sensor"])
-    training = _crops(frames, items, segment)
+    training = _crops(frames, items, segment, cut)
     scoring = close_ups(args.cache, "score", args.score_n, SCORE_SEED, sensor, 1)
-    model = train(training, True, seed=args.seed, augment=_closing_augment if name == "closing" else shift_and_turn,
+    train_seed = args.seed if args.train_seed is None else args.train_seed
+    model = train(training, True, seed=train_seed, augment=_closing_augment if name == "closing" else shift_and_turn,
                   build=(lambda: GestureCNN(True, c4_maps=32, h8_units=128)) if name == "capacity" else None)
     return name, {"sensor_px": sensor, "training_crops": len(training.labels), "training_missing": training.missing,
-                  **{c: _accuracy(model, frames, scoring, c, segment) for c in ("clean", "sensor")},
+                  **{c: _accuracy(model, frames, scoring, c, segment, cut) for c in ("clean", "sensor")},
                   "seconds": round(time.time() - started, 1)}
 
 
@@ -322,6 +347,9 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=6000, help="training hands (as `gestures train --n`)")
     parser.add_argument("--seed", type=int, default=1000, help="training seed (as `gestures train --seed`)")
+    parser.add_argument("--train-seed", type=int, default=None,
+                        help="the network's own seed (its initial weights and batches; default: --seed), on the "
+                             "same close-ups: what two trainings of one recipe differ by")
     parser.add_argument("--score-n", type=int, default=1000, help="the bench's hands to score on")
     parser.add_argument("--remedies", default=",".join(REMEDIES), help="comma-separated, of: " + ", ".join(REMEDIES))
     parser.add_argument("--jobs", type=int, default=2, help="processes for rendering and for training")
@@ -354,7 +382,9 @@ def main() -> None:
         with mp.get_context("spawn").Pool(args.jobs) as pool:
             results = dict(pool.imap_unordered(run_remedy, work))
     parts = score_parts(args.cache, args.score_n, part_names) if args.parts else None
-    print(json.dumps({"n": args.n, "seed": args.seed, "score_n": args.score_n, "score_seed": SCORE_SEED,
+    print(json.dumps({"n": args.n, "seed": args.seed,
+                      "train_seed": args.seed if args.train_seed is None else args.train_seed,
+                      "score_n": args.score_n, "score_seed": SCORE_SEED,
                       "fault": SENSOR_FAULT, "render_seconds": round(rendered, 1),
                       "seconds": round(time.time() - started, 1),
                       "remedies": {r: results[r] for r in remedies},

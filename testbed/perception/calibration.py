@@ -88,6 +88,12 @@ def calibrate(mask: np.ndarray, metres_per_pixel: float, size: int = SIZE,
     scaled to `size` x `size` (float32 in 0..1); and the pose it was found in (`towards`:
     see `hand_pose`)."""
     pose = hand_pose(mask, towards)
+    return warp_to_neutral(mask, pose, metres_per_pixel, size), pose
+
+
+def warp_to_neutral(image: np.ndarray, pose: HandPose, metres_per_pixel: float, size: int = SIZE) -> np.ndarray:
+    """`image` (the mask, or anything on its pixels) cut out around the hand found in `pose`,
+    rotated so its axis points up and scaled to `size` x `size` (float32 in 0..1)."""
     length = HAND_LENGTH / metres_per_pixel
     tip = np.array(pose.tip)
     axis = np.array(pose.axis)
@@ -99,9 +105,9 @@ def calibrate(mask: np.ndarray, metres_per_pixel: float, size: int = SIZE,
     scale = size / side
     to_crop = np.array([[scale, 0, size / 2 - scale * centre[0]], [0, scale, size / 2 - scale * centre[1]]])
     affine = to_crop @ np.vstack([rotation, [0, 0, 1]])
-    out = cv2.warpAffine(mask.astype(np.float32), affine, (size, size), flags=cv2.INTER_AREA,
+    out = cv2.warpAffine(image.astype(np.float32), affine, (size, size), flags=cv2.INTER_AREA,
                          borderMode=cv2.BORDER_CONSTANT, borderValue=0.0)
-    return np.clip(out, 0.0, 1.0), pose
+    return np.clip(out, 0.0, 1.0)
 
 
 def before_after(rgb: np.ndarray, mask: np.ndarray, metres_per_pixel: float, scale: int = 4) -> np.ndarray:
