@@ -124,12 +124,14 @@ def _condition(fault: str | None, level: float) -> dict[str, float]:
     return {} if fault is None else {fault: level}
 
 
-def object_layer_run(task: str, seed: int, fault: str | None = None, level: float = 0.0, reader=None) -> dict:
+def object_layer_run(task: str, seed: int, fault: str | None = None, level: float = 0.0, reader=None,
+                     wrong: list | None = None) -> dict:
     """Every camera frame (10 Hz) of one whole scripted run through `PerceptionAgent`, with the
     image faults at their level (seeded by the run's seed), each frame's latest reading scored
     against ground truth (`reading_from_truth`): the stack in order, the cup's content, the
     prop in the hand, the gesture. A dropped frame leaves the last reading standing, as in
-    the loop."""
+    the loop. `wrong`: a list to which each frame whose stack, content or held prop is wrong
+    is appended, as a dict (tools/trace_object_layer.py)."""
     from testbed.app.readings import reading_from, reading_from_truth
     from testbed.perception.faults import ImageFaults
 
@@ -155,6 +157,11 @@ def object_layer_run(task: str, seed: int, fault: str | None = None, level: floa
                 ok["cup_content"] += o.contents.get("cup") == t.contents.get("cup")
                 ok["held"] += o.held == t.held
                 ok["gesture"] += o.gesture == t.gesture
+                if wrong is not None and (o.stack, o.contents.get("cup"), o.held) != (
+                        t.stack, t.contents.get("cup"), t.held):
+                    wrong.append({"time": round(world.time, 2), "action": name,
+                                  **{k: [getattr(o, k), getattr(t, k)] for k in ("stack", "held", "gesture")},
+                                  "cup": [o.contents.get("cup"), t.contents.get("cup")]})
     finally:
         world.close()
     return {"frames": frames, **ok}
