@@ -9,8 +9,8 @@ buys there. The training close-ups of `testbed gestures train --n N --seed S` (t
 hands, lamps and randomised cameras, `gesture_data.render_samples`' chunks) and the bench's
 hands (`bench_perception.py`'s seed 7, clean and at sensor 0.5, as its gesture columns
 read them) are rendered once and kept in `--cache`; each remedy then cuts its training crops
-from those close-ups, trains a modified CNN (seed S or `--train-seed`, the committed epochs) and scores it on
-the bench's hands, a hand not found counting as wrong. Prints one JSON object.
+from those close-ups, trains a modified CNN (seed S or `--train-seed`, the committed epochs)
+and scores it on the bench's hands, a hand not found counting as wrong. Prints one JSON object.
 `--parts` also scores the committed weights on the bench's clean close-ups with each part of
 the sensor fault alone, at level 0.5 (blur, read noise, both, JPEG, and JPEG keeping the chroma
 at full resolution, 4:4:4, where the fault's is 4:2:0, as nearly every camera's): which part
