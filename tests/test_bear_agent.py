@@ -1,7 +1,13 @@
 """The bear agent in the app's loop and its viewer panel: feedback from buttons, the panel's
-drawing of the HBKN and of IF / UL, and the live tabletop scene with the bear in it."""
+drawing of the HBKN and of IF / UL, the live tabletop scene with the bear in it, and the bear
+with a person in the seat."""
 
 from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -191,3 +197,17 @@ def test_the_if_plot_draws_each_object_in_its_colour_from_the_scene_description(
                        colours=panel.colours)
     for name, colour in (("human", HUMAN_COLOUR), ("ball", "#009933"), ("toy_car", "#331acc")):
         assert f"data-name='{name}' points=" in plot and f"fill='{colour}'>{name}<" in plot
+
+
+def test_a_person_who_points_then_sends_the_palm_home_gets_one_behaviour_read():
+    """tools/try_bear_person.py in the scene: a person in the seat holds a point in front of the
+    ball, then P sends the palm home. The point is read as Po and the bear tries a behaviour on
+    the ball; the way home is no behaviour (it was read as Th, and the bear threw the ball)."""
+    root = Path(__file__).resolve().parent.parent
+    done = subprocess.run([sys.executable, "tools/try_bear_person.py", "--seed", "11"], capture_output=True,
+                          text=True, cwd=root, timeout=600)
+    assert done.returncode == 0, done.stderr
+    out = json.loads(done.stdout[done.stdout.index("{"):])
+    assert [r["behaviour"] for r in out["recognised"]] == ["Po"]
+    assert out["recognised"][0]["object"] == "ball" and out["recognised"][0]["accepted"]
+    assert out["bear"] and all(act["behaviour"] != "Th" for act in out["bear"])
