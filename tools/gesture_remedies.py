@@ -10,7 +10,10 @@ hands, lamps and randomised cameras, `gesture_data.render_samples`' chunks) and 
 hands (`bench_perception.py`'s seed 7, clean and at sensor 0.5, as its gesture columns
 read them) are rendered once and kept in `--cache`; each remedy then cuts its training crops
 from those close-ups, trains a modified CNN (seed S or `--train-seed`, the committed epochs)
-and scores it on the bench's hands, a hand not found counting as wrong. Prints one JSON object.
+and scores it on the bench's hands, a hand not found counting as wrong: clean, at sensor 0.5, and with the light
+fault at 0.5 applied to the clean close-up (`light_applied`: the bench's lamp for each hand,
+the white balance's gains divided by it, as the overview's grey world would give them when
+nothing clips there). Prints one JSON object.
 `--parts` also scores the committed weights on the bench's clean close-ups with each part of
 the sensor fault alone, at level 0.5 (blur, read noise, both, JPEG, and JPEG keeping the chroma
 at full resolution, 4:4:4, where the fault's is 4:2:0, as nearly every camera's): which part
@@ -274,6 +277,21 @@ def _crops(frames, items, segment=None, cut=None) -> Dataset:
     return Dataset(np.asarray(crops, np.float32).reshape(-1, 50, 50), np.asarray(labels, np.int64), missing)
 
 
+def with_light_applied(scoring: list, level: float = 0.5) -> list:
+    """Each scoring hand's reads with `light_applied` added: its clean close-up under the light
+    fault at `level` (the lamp `bench_perception` draws for that hand), balanced with the clean
+    gains divided by the lamp's."""
+    out = []
+    for k, (label, reads) in enumerate(scoring):
+        clean = reads["clean"]
+        lit = None
+        if clean is not None:
+            lamp = ImageFaults({"light": level}, SCORE_SEED * 100_003 + k)._light  # the bench's draw for hand k
+            lit = dataclasses.replace(clean, rgb=apply_gains(clean.rgb, lamp), gains=np.asarray(clean.gains) / lamp)
+        out.append((label, {**reads, "light_applied": lit}))
+    return out
+
+
 def _accuracy(model, frames, scoring, condition: str, segment=None, cut=None) -> dict:
     data = _crops(frames, [(label, reads[condition]) for label, reads in scoring], segment, cut)
     right = int((predict(model, data.crops)[0] == data.labels).sum()) if len(data.labels) else 0
@@ -334,12 +352,12 @@ def run_remedy(job) -> tuple[str, dict]:
     if name in ("sensor_copies", "sensor_matched"):
         items = _with_sensor_copies(items, args.seed, None if name == "sensor_copies" else SENSOR_FAULT["sensor"])
     training = _crops(frames, items, segment, cut)
-    scoring = close_ups(args.cache, "score", args.score_n, SCORE_SEED, sensor, 1)
+    scoring = with_light_applied(close_ups(args.cache, "score", args.score_n, SCORE_SEED, sensor, 1))
     train_seed = args.seed if args.train_seed is None else args.train_seed
     model = train(training, True, seed=train_seed, augment=_closing_augment if name == "closing" else shift_and_turn,
                   build=(lambda: GestureCNN(True, c4_maps=32, h8_units=128)) if name == "capacity" else None)
     return name, {"sensor_px": sensor, "training_crops": len(training.labels), "training_missing": training.missing,
-                  **{c: _accuracy(model, frames, scoring, c, segment, cut) for c in ("clean", "sensor")},
+                  **{c: _accuracy(model, frames, scoring, c, segment, cut) for c in ("clean", "sensor", "light_applied")},
                   "seconds": round(time.time() - started, 1)}
 
 
