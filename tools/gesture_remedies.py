@@ -63,7 +63,7 @@ from torch import nn
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from testbed.perception.calibration import calibrate, warp_to_neutral  # noqa: E402
+from testbed.perception.calibration import hand_pose, warp_to_neutral  # noqa: E402
 from testbed.perception.faults import (  # noqa: E402
     PASS_PERIOD_S, ImageFaults, blur, degrade, jpeg_quality, read_noise)
 from testbed.perception.gesture_cnn import GestureCNN, predict  # noqa: E402
@@ -235,7 +235,7 @@ def _luma_inside_crop(frames, close):
                         middle, close.axis)
     if near is None:
         return None
-    _, pose = calibrate(near.mask, frames.window_mpp, towards=near.pose.axis)
+    pose = hand_pose(near.mask, near.pose.axis)  # as `calibrate` finds it for the mask's crop
     luma = rgb_to_ycrcb(apply_gains(close.rgb, close.gains))[..., 0].astype(np.float32)
     scale = LUMA_SPAN * max(float(np.median(luma[near.mask])), 1.0)
     return warp_to_neutral(np.clip(luma / scale, 0.0, 1.0) * near.mask, pose, frames.window_mpp)

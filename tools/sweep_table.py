@@ -10,10 +10,10 @@ scenario pooled and the mean lag a step. It also says which code made the rows (
 digests) and which seeds they hold, so a table is not quoted from a mix without saying so.
 
 `--against OLD ...` compares the rows with those of other folders (another code's sweep of the
-same jobs): rows of the same job (`sweep.grid.key_of`: file, predictor, noise, fault, seed) are matched and sorted into the same
-field for field (but for `code` and `run`, which name the code and the worker), different only
-in a step's lag (`lag_s`), or different otherwise (listed, with the fields that differ), with
-the mean lag a step of the matched rows on each side.
+same jobs): rows of the same job (`sweep.grid.key_of`: file, predictor, noise, fault, seed) are
+matched and sorted into the same field for field (but for `code` and `run`, which name the code
+and the worker), different only in a step's lag (`lag_s`), or different otherwise (listed, with
+the fields that differ), with the mean lag a step of the matched rows on each side.
 """
 
 from __future__ import annotations

@@ -44,7 +44,7 @@ def main() -> None:
         wrong: list = []
         scores = object_layer_run(args.task, seed, fault, level, wrong=wrong)
         out["runs"][seed] = {"frames": scores["frames"], "wrong": wrong}
-    print(json.dumps(out, indent=1, default=list))
+    print(json.dumps(out, indent=1))
 
 
 if __name__ == "__main__":
