@@ -43,6 +43,10 @@ takes the hands.
                  hand's median Y, clipped to 1; 0 off the hand), calibrated as the mask is,
                  not the binary mask: not the paper's input (it reads the binarised hand), a
                  measure of what the mask loses
+
+Two remedies joined with `+` are applied together (`luma_inside+sensor_copies`: the luma
+input, trained on the close-ups and their copies through the fault), where they do not each
+replace the same step (two segmentations, or both kinds of sensor copies).
 """
 
 from __future__ import annotations
@@ -330,32 +334,39 @@ def score_parts(cache: Path, score_n: int, names: list[str] | None = None) -> di
     return out
 
 
+def parts_of(remedy: str) -> list[str]:
+    """The remedies a name joins with `+` (`luma_inside+sensor_copies`: both at once)."""
+    return remedy.split("+")
+
+
 def _sensor_of(remedy: str) -> int:
     """The close-up sensor's side in pixels a remedy is trained and scored at."""
-    return 768 if remedy == "sensor_768" else gesture_data.SENSOR
+    return 768 if "sensor_768" in parts_of(remedy) else gesture_data.SENSOR
 
 
 def _hands_of(remedy: str, n: int) -> int:
     """The training hands a remedy is trained on, for `--n` n."""
-    return 2 * n if remedy == "double_n" else n
+    return 2 * n if "double_n" in parts_of(remedy) else n
 
 
 def run_remedy(job) -> tuple[str, dict]:
     name, args = job
+    parts = parts_of(name)
     sensor, n = _sensor_of(name), _hands_of(name, args.n)
     frames = _frames(sensor)
+    segments = [s for s in ("guided_mask", "luma_snap", "crease_cut") if s in parts]
     segment = {"guided_mask": _guided_segment, "luma_snap": _snap_segment,
-               "crease_cut": _crease_segment}.get(name, lambda s: None)(frames.skin)
-    cut = _luma_inside_crop if name == "luma_inside" else None
+               "crease_cut": _crease_segment}[segments[0]](frames.skin) if segments else None
+    cut = _luma_inside_crop if "luma_inside" in parts else None
     started = time.time()
     items = close_ups(args.cache, "train", n, args.seed, sensor, 1)
-    if name in ("sensor_copies", "sensor_matched"):
-        items = _with_sensor_copies(items, args.seed, None if name == "sensor_copies" else SENSOR_FAULT["sensor"])
+    if "sensor_copies" in parts or "sensor_matched" in parts:
+        items = _with_sensor_copies(items, args.seed, None if "sensor_copies" in parts else SENSOR_FAULT["sensor"])
     training = _crops(frames, items, segment, cut)
     scoring = with_light_applied(close_ups(args.cache, "score", args.score_n, SCORE_SEED, sensor, 1))
     train_seed = args.seed if args.train_seed is None else args.train_seed
-    model = train(training, True, seed=train_seed, augment=_closing_augment if name == "closing" else shift_and_turn,
-                  build=(lambda: GestureCNN(True, c4_maps=32, h8_units=128)) if name == "capacity" else None)
+    model = train(training, True, seed=train_seed, augment=_closing_augment if "closing" in parts else shift_and_turn,
+                  build=(lambda: GestureCNN(True, c4_maps=32, h8_units=128)) if "capacity" in parts else None)
     return name, {"sensor_px": sensor, "training_crops": len(training.labels), "training_missing": training.missing,
                   **{c: _accuracy(model, frames, scoring, c, segment, cut) for c in ("clean", "sensor", "light_applied")},
                   "seconds": round(time.time() - started, 1)}
@@ -369,7 +380,7 @@ def main() -> None:
                         help="the network's own seed (its initial weights and batches; default: --seed), on the "
                              "same close-ups: what two trainings of one recipe differ by")
     parser.add_argument("--score-n", type=int, default=1000, help="the bench's hands to score on")
-    parser.add_argument("--remedies", default=",".join(REMEDIES), help="comma-separated, of: " + ", ".join(REMEDIES))
+    parser.add_argument("--remedies", default=",".join(REMEDIES), help="comma-separated, of: " + ", ".join(REMEDIES) + "; join two with + to apply both")
     parser.add_argument("--jobs", type=int, default=2, help="processes for rendering and for training")
     parser.add_argument("--cache", type=Path, default=Path("/tmp/gesture_remedies"),
                         help="where the rendered close-ups are kept between runs")
@@ -378,7 +389,11 @@ def main() -> None:
                              "(or only these, of: " + ", ".join(sensor_parts()) + ")")
     args = parser.parse_args()
     remedies = [r.strip() for r in args.remedies.split(",") if r.strip()]
-    unknown = [r for r in remedies if r not in REMEDIES]
+    unknown = [p for r in remedies for p in parts_of(r) if p not in REMEDIES]
+    clash = [r for r in remedies if len([p for p in parts_of(r) if p in ("guided_mask", "luma_snap", "crease_cut")]) > 1
+             or {"sensor_copies", "sensor_matched"} <= set(parts_of(r))]
+    if clash:
+        parser.error(f"--remedies: {', '.join(clash)} join two remedies that each replace the same step")
     if unknown:
         parser.error(f"--remedies: unknown {', '.join(unknown)} (known: {', '.join(REMEDIES)})")
     part_names = None if args.parts in (None, "all") else [p.strip() for p in args.parts.split(",") if p.strip()]
