@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from testbed.errors import BadInput
-from testbed.perception.calibration import SIZE, before_after, calibrate, hand_pose, warp_to_neutral
+from testbed.perception.calibration import (LUMA_SPAN, SIZE, before_after, calibrate, calibrate_hand, hand_luma, hand_pose,
+                                            warp_to_neutral)
 
 MPP = 0.003  # metres per pixel
 
@@ -50,6 +51,36 @@ def test_an_image_on_the_masks_pixels_is_cut_out_as_the_mask_is():
     assert np.all(warped <= crop + 1e-6)  # nothing off the hand
     rows = [warped[r][crop[r] > 0.99].mean() for r in (12, 37)]
     assert rows[0] > rows[1] + 0.05  # brighter towards the fingertips, up the crop
+
+
+def _shaded_hand(blob: np.ndarray) -> np.ndarray:
+    """A luma image for `blob`: a lit hand (160) with dark gaps between its fingers (60, four
+    columns across the hand's top), on a mid-grey table (110)."""
+    luma = np.full(blob.shape, 110.0, np.float32)
+    luma[blob] = 160.0
+    for x in (110, 117, 124, 131):
+        luma[60:80, x:x + 2] = 60.0
+    return luma
+
+
+def test_the_network_reads_the_hands_luma_inside_its_mask():
+    """`hand_luma` is the luma inside the mask over LUMA_SPAN times the hand's median, 0 off the
+    hand; a lamp half as bright again gives the same; `calibrate_hand` cuts it in the mask's pose,
+    so the gaps between the fingers, which the mask has closed, come out dark in the crop."""
+    blob = _hand_blob(0)
+    luma = _shaded_hand(blob)
+    inside = hand_luma(luma, blob)
+    assert np.all(inside[~blob] == 0.0)
+    assert inside[100, 120] == pytest.approx(1.0 / LUMA_SPAN)  # the hand's median luma
+    assert inside[70, 110] == pytest.approx(60.0 / (160.0 * LUMA_SPAN))  # a gap, darker
+    assert np.allclose(hand_luma(1.5 * luma, blob), inside, atol=1e-6)
+    crop, pose = calibrate_hand(luma, blob, MPP)
+    mask_crop, mask_pose = calibrate(blob, MPP)
+    assert pose == mask_pose and np.array_equal(crop, warp_to_neutral(inside, pose, MPP))
+    fingers = (mask_crop[3:9] > 0.99)
+    assert fingers.any() and crop[3:9][fingers].min() < 0.6 / LUMA_SPAN  # the gaps show
+    with pytest.raises(BadInput, match="mask's shape"):
+        hand_luma(luma[:10], blob)
 
 
 def test_the_wider_end_is_the_hand_whichever_way_the_axis_points():

@@ -74,9 +74,10 @@ def test_the_committed_modified_cnn_reads_hands_under_light_and_a_poor_sensor():
     """Issue 23: the modified CNN holds at the moderate level (0.5) of the light and sensor
     faults. 60 rendered hands (gesture seed 7, as `tools/bench/bench_perception.py` draws them,
     seen by the clean camera, then each fault's lamp or noise, blur and JPEG drawn per hand):
-    the committed weights read at least 90 % of them under each. The weights from before the
-    randomised camera (`00e139d^`) read 95 % under light and 87 % under sensor here; the full
-    figure, over 500 hands, is the bench's."""
+    the committed weights read at least 58 of them under each (60 and 59). The network that read
+    the binary mask (6,000 hands, `dc20292`) read 57 under light and 56 under sensor here, the
+    one from before the randomised camera (`00e139d^`) 95 % and 87 %; the full figure, over
+    1,000 hands, is the bench's."""
     from testbed.perception.faults import MODERATE, ImageFaults
     from testbed.training.gesture_data import GestureFrames
 
@@ -95,8 +96,7 @@ def test_the_committed_modified_cnn_reads_hands_under_light_and_a_poor_sensor():
                                         == sample.label)
     finally:
         frames.close()
-    shares = {f: r / n for f, r in right.items()}
-    assert min(shares.values()) >= 0.9, shares
+    assert min(right.values()) >= 58, right
 
 
 def test_a_network_of_another_shape_and_an_augmentation_of_its_own_train():
@@ -123,18 +123,30 @@ def test_a_network_of_another_shape_and_an_augmentation_of_its_own_train():
 
 def test_a_sample_is_its_close_up_cut_to_a_crop_and_a_segment_can_be_swapped():
     """`GestureFrames.read` is `read_close_up` then `crop_of`, draw for draw (so a remedy tried
-    on kept close-ups reads them as training and the bench did); `crop_of(close, segment)` cuts
-    with the segmentation given: one that finds no skin gives no crop."""
+    on kept close-ups reads them as training and the bench did), and the pipeline's reader
+    cuts the same crop: the hand's luma inside its mask (`calibrate_hand`), shaded within
+    the calibrated binary mask and nothing off it. `crop_of(close, segment)` cuts with the
+    segmentation given: one that finds no skin gives no crop."""
+    from testbed.perception.calibration import calibrate
+    from testbed.perception.pipeline import GestureReader
     from testbed.perception.skin import SkinModel
     from testbed.training.gesture_data import GestureFrames
 
-    frames = GestureFrames()
+    reader = GestureReader.from_weights()
+    frames = GestureFrames(skin=reader.skin)
     try:
         frames.stage(np.random.default_rng(5))
         sample = frames.read(np.random.default_rng(6))
         close = frames.read_close_up(np.random.default_rng(6))
         assert frames.staged_label == sample.label
         assert sample.crop is not None and np.array_equal(frames.crop_of(close), sample.crop)
+        reading = reader.read_close_up(close.rgb, frames.window_mpp, close.gains, close.axis)
+        assert reading is not None and np.array_equal(reading.crop, sample.crop)
+        near = frames.hand_of(close)
+        binary, _ = calibrate(near.mask, frames.window_mpp, towards=near.pose.axis)
+        assert np.all(sample.crop <= binary + 1e-6)  # nothing off the hand
+        inside = sample.crop[binary > 0.99]
+        assert inside.size > 300 and np.ptp(inside) > 0.3  # the hand's shading, not the bare mask
 
         def nothing(rgb, metres_per_pixel, gains=None, region=None):
             return SkinModel.filtered(np.zeros(rgb.shape[:2], bool), metres_per_pixel)
@@ -148,7 +160,8 @@ def test_a_rendered_hand_is_followed_past_the_occluding_hand_as_in_the_loop():
     """The bench's hand 114 (seed 7) at occlusion 1: the second hand, in view at that moment,
     hides the working hand from a fresh search (no hand found), while the hand followed from
     the clean overview (`hand_centre`, as the loop follows the last frame's) is found and gives
-    the clean crop, pixel for pixel."""
+    the clean crop: the same hand's pixels, its luma within a hundredth (the occluder moves the
+    overview's white balance, which the close-up reuses, by half a percent)."""
     from testbed.perception.faults import ImageFaults, occluder
     from testbed.training.gesture_data import GestureFrames
 
@@ -169,6 +182,7 @@ def test_a_rendered_hand_is_followed_past_the_occluding_hand_as_in_the_loop():
 
         assert under_occlusion(None).crop is None
         followed = under_occlusion(follow)
-        assert followed.crop is not None and np.array_equal(followed.crop, clean.crop)
+        assert followed.crop is not None and np.array_equal(followed.crop > 0, clean.crop > 0)
+        assert np.abs(followed.crop - clean.crop).max() < 0.01
     finally:
         frames.close()

@@ -1,6 +1,6 @@
 """Remedies for the modified CNN under the sensor fault, each tried on the same hands.
 
-    python tools/gesture_remedies.py [--n 6000] [--seed 1000] [--train-seed S] [--score-n 1000] [--jobs 2]
+    python tools/gesture_remedies.py [--n 18000] [--seed 1000] [--train-seed S] [--score-n 1000] [--jobs 2]
                                      [--remedies baseline,double_n,...] [--cache DIR] [--parts [PART,...]]
 
 Issue 23 asks the modified CNN for the paper's 97.24 % at the moderate sensor fault (blur,
@@ -19,7 +19,7 @@ the sensor fault alone, at level 0.5 (blur, read noise, both, JPEG, and JPEG kee
 at full resolution, 4:4:4, where the fault's is 4:2:0, as nearly every camera's): which part
 takes the hands.
 
-    baseline     the committed recipe (at n 6000, seed 1000: the committed weights' scores)
+    baseline     the committed recipe (at n 18000, seed 1000: the committed weights' scores)
     double_n     twice the hands (`--n 2N`: the first N are the baseline's)
     closing      a 3 x 3 closing of a quarter of the training crops, as JPEG's coarse chroma
                  merges fingers
@@ -39,14 +39,14 @@ takes the hands.
     crease_cut   the luma's dark creases (a 5 x 5 black-hat deeper than 30 grey levels: the
                  gaps between fingertips, kept in luma at full resolution) taken out of the
                  skin model's raw mask
-    luma_inside  the network reads the hand's luma inside its mask (Y over LUMA_SPAN times the
-                 hand's median Y, clipped to 1; 0 off the hand), calibrated as the mask is,
-                 not the binary mask: not the paper's input (it reads the binarised hand), a
-                 measure of what the mask loses
+    binary_mask  the network reads the calibrated binary mask, the paper's input (section 3.1),
+                 not the hand's luma inside it (`calibration.calibrate_hand`, the pipeline's
+                 input since the luma was found to keep what JPEG's chroma loses; until then
+                 this tool's `luma_inside`)
 
-Two remedies joined with `+` are applied together (`luma_inside+sensor_copies`: the luma
-input, trained on the close-ups and their copies through the fault), where they do not each
-replace the same step (two segmentations, or both kinds of sensor copies).
+Two remedies joined with `+` are applied together (`binary_mask+double_n`: the paper's input
+on twice the hands), where they do not each replace the same step (two segmentations, or
+both kinds of sensor copies).
 """
 
 from __future__ import annotations
@@ -67,25 +67,23 @@ from torch import nn
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from testbed.perception.calibration import hand_pose, warp_to_neutral  # noqa: E402
+from testbed.perception.calibration import calibrate  # noqa: E402
 from testbed.perception.faults import (  # noqa: E402
     PASS_PERIOD_S, ImageFaults, blur, degrade, jpeg_quality, read_noise)
 from testbed.perception.gesture_cnn import GestureCNN, predict  # noqa: E402
-from testbed.perception.hands import working_hand  # noqa: E402
 from testbed.perception.images import apply_gains, jpeg, rgb_to_ycrcb  # noqa: E402
 from testbed.perception.weights_store import load_models  # noqa: E402
 from testbed.training import gesture_data  # noqa: E402
 from testbed.training.gesture_training import Dataset, shift_and_turn, train  # noqa: E402
 
 REMEDIES = ("baseline", "double_n", "closing", "capacity", "guided_mask", "luma_snap", "sensor_768",
-            "sensor_copies", "sensor_matched", "crease_cut", "luma_inside")
+            "sensor_copies", "sensor_matched", "crease_cut", "binary_mask")
 SCORE_SEED = 7  # bench_perception.GESTURE_SEED
 SENSOR_FAULT = {"sensor": 0.5}
 CLOSING_SHARE = 0.25
 GUIDED_RADIUS, GUIDED_EPS = 2, 4.0  # 5 x 5 windows; eps in grey levels squared
 SNAP_RADIUS, SNAP_WINDOW, SNAP_CONTRAST = 1, 7, 12.0
 CREASE_SIZE, CREASE_DEPTH = 5, 30.0  # pixels; grey levels
-LUMA_SPAN = 1.3  # luma_inside: the hand's median luma is 1 / LUMA_SPAN in the crop
 
 
 # ---------------------------------------------------------------------------- close-ups
@@ -231,18 +229,11 @@ def _snap_segment(skin):
     return segment
 
 
-def _luma_inside_crop(frames, close):
-    """The close-up's hand as `crop_of` cuts it, but its luma inside the mask (the remedy
-    `luma_inside`): None where no hand is found."""
-    middle = (close.rgb.shape[1] / 2, close.rgb.shape[0] / 2)
-    near = working_hand(frames.skin.segment(close.rgb, frames.window_mpp, close.gains), frames.window_mpp,
-                        middle, close.axis)
-    if near is None:
-        return None
-    pose = hand_pose(near.mask, near.pose.axis)  # as `calibrate` finds it for the mask's crop
-    luma = rgb_to_ycrcb(apply_gains(close.rgb, close.gains))[..., 0].astype(np.float32)
-    scale = LUMA_SPAN * max(float(np.median(luma[near.mask])), 1.0)
-    return warp_to_neutral(np.clip(luma / scale, 0.0, 1.0) * near.mask, pose, frames.window_mpp)
+def _binary_mask_crop(frames, close, segment=None):
+    """The close-up's hand as the paper's network reads it (the remedy `binary_mask`): the
+    working hand's binary mask, calibrated (`calibration.calibrate`); None where no hand."""
+    near = frames.hand_of(close, segment)
+    return None if near is None else calibrate(near.mask, frames.window_mpp, towards=near.pose.axis)[0]
 
 
 def _closing_augment(batch: torch.Tensor, generator: torch.Generator) -> torch.Tensor:
@@ -268,11 +259,11 @@ def _with_sensor_copies(items: list, seed: int, level: float | None) -> list:
 
 
 def _crops(frames, items, segment=None, cut=None) -> Dataset:
-    """The items' crops (`crop_of`, with `segment`; or `cut(frames, close)`), a hand not found
-    counted as missing."""
+    """The items' crops (`crop_of`, or `cut(frames, close, segment)`, with `segment`), a hand not
+    found counted as missing."""
     crops, labels, missing = [], [], 0
     for label, close in items:
-        crop = None if close is None else (cut(frames, close) if cut else frames.crop_of(close, segment))
+        crop = None if close is None else (cut(frames, close, segment) if cut else frames.crop_of(close, segment))
         if crop is None:
             missing += 1
             continue
@@ -335,7 +326,7 @@ def score_parts(cache: Path, score_n: int, names: list[str] | None = None) -> di
 
 
 def parts_of(remedy: str) -> list[str]:
-    """The remedies a name joins with `+` (`luma_inside+sensor_copies`: both at once)."""
+    """The remedies a name joins with `+` (`binary_mask+double_n`: both at once)."""
     return remedy.split("+")
 
 
@@ -357,7 +348,7 @@ def run_remedy(job) -> tuple[str, dict]:
     segments = [s for s in ("guided_mask", "luma_snap", "crease_cut") if s in parts]
     segment = {"guided_mask": _guided_segment, "luma_snap": _snap_segment,
                "crease_cut": _crease_segment}[segments[0]](frames.skin) if segments else None
-    cut = _luma_inside_crop if "luma_inside" in parts else None
+    cut = _binary_mask_crop if "binary_mask" in parts else None
     started = time.time()
     items = close_ups(args.cache, "train", n, args.seed, sensor, 1)
     if "sensor_copies" in parts or "sensor_matched" in parts:
@@ -374,7 +365,7 @@ def run_remedy(job) -> tuple[str, dict]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--n", type=int, default=6000, help="training hands (as `gestures train --n`)")
+    parser.add_argument("--n", type=int, default=18000, help="training hands (as `gestures train --n`)")
     parser.add_argument("--seed", type=int, default=1000, help="training seed (as `gestures train --seed`)")
     parser.add_argument("--train-seed", type=int, default=None,
                         help="the network's own seed (its initial weights and batches; default: --seed), on the "

@@ -7,6 +7,15 @@ and principal axis; the end of the axis with the wider blob is the hand (the oth
 forearm, which is as wide as a wrist all along); the image is rotated so the axis points
 up with the fingers at the top, and a square of one hand length around the hand is scaled
 to 50 x 50.
+
+What is cut is the hand's luma inside its skin mask (`hand_luma`), not the bare binary mask
+the paper's network reads: the skin model still binarises the frame into hand and not-hand,
+and the network sees the hand's own shading within it. A camera's JPEG keeps its chroma at
+half resolution (4:2:0), so the skin mask, decided on chroma, closes the gaps between the
+fingers that the luma, kept at full resolution, still shows. On the same 6,000 training
+hands the modified CNN read 1.1 points more of the bench's 1,000 hands at the moderate sensor
+fault with the luma than with the binary mask (the mean of three network seeds); README,
+"Perception under faults", has the figures.
 """
 
 from __future__ import annotations
@@ -21,6 +30,7 @@ from testbed.errors import BadInput, Problem
 SIZE = 50  # I1: the CNN's input is 50 x 50
 HAND_LENGTH = 0.21  # metres from the wrist to the fingertips, and a little more
 CROP_SCALE = 1.15  # the square crop's side, in hand lengths
+LUMA_SPAN = 1.3  # the hand's median luma reads 1 / LUMA_SPAN in the crop (`hand_luma`)
 
 
 @dataclass(frozen=True)
@@ -89,6 +99,26 @@ def calibrate(mask: np.ndarray, metres_per_pixel: float, size: int = SIZE,
     see `hand_pose`)."""
     pose = hand_pose(mask, towards)
     return warp_to_neutral(mask, pose, metres_per_pixel, size), pose
+
+
+def hand_luma(luma: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    """What the CNN reads of the hand: the (white-balanced) luma inside the skin mask, over
+    LUMA_SPAN times the hand's median luma and clipped to 1, and 0 off the hand (float32).
+    Dividing by the hand's own median makes it the same under a dimmer or brighter lamp."""
+    if luma.shape != mask.shape:
+        raise BadInput("hand luma", Problem("", f"a luma image of the mask's shape {mask.shape}", f"{luma.shape}"))
+    luma = luma.astype(np.float32)
+    inside = luma[mask.astype(bool)]
+    scale = LUMA_SPAN * max(float(np.median(inside)) if inside.size else 1.0, 1.0)
+    return np.clip(luma / scale, 0.0, 1.0) * mask.astype(np.float32)
+
+
+def calibrate_hand(luma: np.ndarray, mask: np.ndarray, metres_per_pixel: float, size: int = SIZE,
+                   towards: tuple[float, float] | None = None) -> tuple[np.ndarray, HandPose]:
+    """The CNN's input: the pose found from the mask (`hand_pose`, `towards` as there) and the
+    hand's luma inside the mask (`hand_luma`) cut out in it (`warp_to_neutral`)."""
+    pose = hand_pose(mask, towards)
+    return warp_to_neutral(hand_luma(luma, mask), pose, metres_per_pixel, size), pose
 
 
 def warp_to_neutral(image: np.ndarray, pose: HandPose, metres_per_pixel: float, size: int = SIZE) -> np.ndarray:

@@ -117,6 +117,11 @@ def rgb_to_ycrcb(rgb: np.ndarray) -> np.ndarray:
     return np.stack([y, 128.0 + 0.713 * (rgb[..., 0] - y), 128.0 + 0.564 * (rgb[..., 2] - y)], axis=-1)
 
 
+def balanced_luma(rgb: np.ndarray, gains: np.ndarray | None = None) -> np.ndarray:
+    """Y (float32, `rgb_to_ycrcb`'s) of the frame white-balanced by `gains` (None: as it is)."""
+    return rgb_to_ycrcb(rgb if gains is None else apply_gains(rgb, gains))[..., 0]
+
+
 def jpeg(rgb: np.ndarray, quality: int, full_chroma: bool = False) -> np.ndarray:
     """`rgb` (uint8) compressed as JPEG at `quality` and decoded again, as a camera delivers
     it: the chroma at half resolution (4:2:0, libjpeg's default), or, `full_chroma`, at full

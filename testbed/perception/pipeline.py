@@ -2,7 +2,8 @@
 
 Two steps per camera frame. `locate` finds the working hand in the overhead frame and says
 which window of the high-resolution sensor to read for a close-up; `read_close_up` finds the
-hand again in that close-up, calibrates it and classifies it with both networks (the
+hand again in that close-up, calibrates it (its luma inside the skin mask, turned to the
+neutral pose: calibration.calibrate_hand) and classifies it with both networks (the
 modified one answers, the traditional one is kept beside it for comparison).
 """
 
@@ -13,10 +14,10 @@ from pathlib import Path
 
 import numpy as np
 
-from testbed.perception.calibration import calibrate
+from testbed.perception.calibration import calibrate_hand
 from testbed.perception.gesture_cnn import GESTURES, GestureCNN, predict
 from testbed.perception.hands import HandFix, table_region, window_for, working_hand
-from testbed.perception.images import check_rgb, grey_world_gains
+from testbed.perception.images import balanced_luma, check_rgb, grey_world_gains
 from testbed.perception.skin import SkinModel
 from testbed.perception.weights_store import WEIGHTS, load_models
 
@@ -26,7 +27,7 @@ class GestureReading:
     gesture: str
     confidence: float
     baseline_gesture: str  # what the traditional CNN says
-    crop: np.ndarray  # the calibrated 50 x 50 hand
+    crop: np.ndarray  # the calibrated 50 x 50 hand (its luma inside the mask: calibrate_hand)
 
 
 @dataclass(frozen=True)
@@ -90,7 +91,7 @@ class GestureReader:
         near = working_hand(self.skin.segment(rgb, mpp, gains), mpp, middle, towards)
         if near is None:
             return None
-        crop, _ = calibrate(near.mask, mpp, towards=near.pose.axis)
+        crop, _ = calibrate_hand(balanced_luma(rgb, gains), near.mask, mpp, towards=near.pose.axis)
         index, confidence = predict(self.modified, crop)
         baseline, _ = predict(self.traditional, crop)
         return GestureReading(GESTURES[int(index[0])], float(confidence[0]), GESTURES[int(baseline[0])], crop)

@@ -13,14 +13,15 @@ Domain randomisation: half the samples (LOOK_SHARE) are seen through a randomise
 (`CameraLook`: an exposure and a colour cast applied before the 8-bit clip, read noise, lens
 blur and JPEG compression, drawn per sample from ranges of their own, not from
 perception/faults.py's, each of the last three present with probability LOOK_EACH), so the
-networks learn the ragged, holed hand masks a worse camera gives; the other half through the
+networks learn the ragged, holed, noisy hands a worse camera gives; the other half through the
 clean camera the scene renders. The bench scores the networks on clean frames and under the
 fault module's faults (tools/bench/bench_perception.py).
 
 The frame then goes through the perception pipeline exactly as at run time: skin in the
 overhead frame, the working hand found, its close-up read out of the high-resolution sensor,
-skin again, pose calibration, the 50 x 50 crop. The grips (how each prop sits in the hand)
-come from the simulated human really grasping each prop once.
+skin again, pose calibration, the 50 x 50 crop of the hand's luma inside its mask. The grips
+(how each prop sits in the hand) come from the simulated human really grasping each prop
+once.
 """
 
 from __future__ import annotations
@@ -31,10 +32,10 @@ import cv2
 import numpy as np
 import pybullet as p
 
-from testbed.perception.calibration import calibrate
+from testbed.perception.calibration import calibrate_hand
 from testbed.perception.gesture_cnn import GESTURES
-from testbed.perception.hands import table_region, window_for, working_hand
-from testbed.perception.images import grey_world_gains, jpeg
+from testbed.perception.hands import HandFix, table_region, window_for, working_hand
+from testbed.perception.images import balanced_luma, grey_world_gains, jpeg
 from testbed.perception.skin import SkinModel, skin_samples
 from testbed.sim.camera import Light
 from testbed.sim.gestures import HAND_JOINTS, gesture_vector
@@ -262,16 +263,24 @@ class GestureFrames:
             close_rgb = faults.close_up(close_rgb, self.window_mpp)
         return CloseUp(close_rgb, gains, fix.pose.axis)
 
-    def crop_of(self, close: CloseUp, segment=None) -> np.ndarray | None:
-        """The close-up's hand, calibrated and cut to 50 x 50 (None: no hand in it); `segment`:
-        another skin segmentation than the model's (`SkinModel.segment`'s signature), for
-        trying a remedy on the same close-ups (tools/gesture_remedies.py)."""
+    def hand_of(self, close: CloseUp, segment=None) -> HandFix | None:
+        """The working hand in a close-up, as `GestureReader.read_close_up` finds it (None: no
+        hand in it); `segment`: another skin segmentation than the model's
+        (`SkinModel.segment`'s signature), for trying a remedy on the same close-ups
+        (tools/gesture_remedies.py)."""
         segment = segment or self.skin.segment
         middle = (close.rgb.shape[1] / 2, close.rgb.shape[0] / 2)
-        near = working_hand(segment(close.rgb, self.window_mpp, close.gains), self.window_mpp, middle, close.axis)
+        return working_hand(segment(close.rgb, self.window_mpp, close.gains), self.window_mpp, middle, close.axis)
+
+    def crop_of(self, close: CloseUp, segment=None) -> np.ndarray | None:
+        """The close-up's hand, calibrated and cut to 50 x 50 as `GestureReader.read_close_up`
+        cuts it (`calibrate_hand`: its luma inside the mask; None: no hand in it); `segment`:
+        as for `hand_of`."""
+        near = self.hand_of(close, segment)
         if near is None:
             return None
-        crop, _ = calibrate(near.mask, self.window_mpp, towards=near.pose.axis)
+        crop, _ = calibrate_hand(balanced_luma(close.rgb, close.gains), near.mask, self.window_mpp,
+                                 towards=near.pose.axis)
         return crop
 
     def samples(self, n: int, seed: int, progress=None) -> list[Sample]:

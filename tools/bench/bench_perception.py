@@ -28,11 +28,11 @@ import torch
 
 from testbed.app.perception_agent import PerceptionAgent
 from testbed.machine import describe_machine
-from testbed.perception.calibration import calibrate
+from testbed.perception.calibration import calibrate_hand
 from testbed.perception.faults import FAULTS, parse_faults
 from testbed.perception.gesture_cnn import predict
 from testbed.perception.hands import working_hand
-from testbed.perception.images import grey_world_gains, to_crcb
+from testbed.perception.images import balanced_luma, grey_world_gains, to_crcb
 from testbed.sim.world import World
 
 
@@ -59,7 +59,8 @@ def pipeline(frames: int) -> dict:
     gains = grey_world_gains(overview.rgb)
     skin = reader.skin.segment(close.rgb, reader.window_mpp, gains)
     fix = working_hand(skin, reader.window_mpp, (close.rgb.shape[1] / 2, close.rgb.shape[0] / 2))
-    crop, _ = calibrate(fix.mask, reader.window_mpp)
+    luma = balanced_luma(close.rgb, gains)
+    crop, _ = calibrate_hand(luma, fix.mask, reader.window_mpp)
     big = np.ascontiguousarray(np.tile(overview.rgb, (2, 3, 1))[:480, :640])
     crcb = to_crcb(big).reshape(-1, 2).astype(np.float64)
     result = {
@@ -68,7 +69,8 @@ def pipeline(frames: int) -> dict:
                                                                      location.window_size, sensor), frames),
         "locate_hand_ms": _ms(lambda: perception.locate(overview), frames),
         "close_up_skin_ms": _ms(lambda: reader.skin.segment(close.rgb, reader.window_mpp, gains), frames),
-        "calibrate_ms": _ms(lambda: calibrate(fix.mask, reader.window_mpp), frames),
+        "calibrate_ms": _ms(lambda: calibrate_hand(balanced_luma(close.rgb, gains), fix.mask, reader.window_mpp),
+                            frames),
         "cnn_both_ms": _ms(lambda: (predict(reader.modified, crop), predict(reader.traditional, crop)), frames),
         "object_layer_ms": _ms(lambda: perception.objects.update(overview.rgb, overview.depth, overview.intrinsics,
                                                                  location.fix.mask, True, location.fix.mask), frames),
