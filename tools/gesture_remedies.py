@@ -19,7 +19,9 @@ the sensor fault alone, at level 0.5 (blur, read noise, both, JPEG, and JPEG kee
 at full resolution, 4:4:4, where the fault's is 4:2:0, as nearly every camera's): which part
 takes the hands.
 
-    baseline     the committed recipe (at n 18000, seed 1000: the committed weights' scores)
+    baseline     the committed recipe (n 18000, seed 1000; the committed weights, which
+                 `gestures train` made from the same recipe and seed, read otherwise: README,
+                 "The committed network")
     double_n     twice the hands (`--n 2N`: the first N are the baseline's)
     closing      a 3 x 3 closing of a quarter of the training crops, as JPEG's coarse chroma
                  merges fingers
