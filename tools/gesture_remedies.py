@@ -10,10 +10,10 @@ hands, lamps and randomised cameras, `gesture_data.render_samples`' chunks) and 
 hands (`bench_perception.py`'s seed 7, clean and at sensor 0.5, as its gesture columns
 read them) are rendered once and kept in `--cache`; each remedy then cuts its training crops
 from those close-ups, trains a modified CNN (seed S or `--train-seed`, the committed epochs)
-and scores it on the bench's hands, a hand not found counting as wrong: clean, at sensor 0.5, and with the light
-fault at 0.5 applied to the clean close-up (`light_applied`: the bench's lamp for each hand,
-the white balance's gains divided by it, as the overview's grey world would give them when
-nothing clips there). Prints one JSON object.
+and scores it on the bench's hands, a hand not found counting as wrong: clean, at sensor
+0.5, and with the light fault at 0.5 applied to the clean close-up (`light_applied`: the
+bench's lamp for each hand, the white balance's gains divided by it, as the overview's grey
+world would give them when nothing clips there). Prints one JSON object.
 `--parts` also scores the committed weights on the bench's clean close-ups with each part of
 the sensor fault alone, at level 0.5 (blur, read noise, both, JPEG, and JPEG keeping the chroma
 at full resolution, 4:4:4, where the fault's is 4:2:0, as nearly every camera's): which part
@@ -231,6 +231,10 @@ def _snap_segment(skin):
     return segment
 
 
+SEGMENTATIONS = {"guided_mask": _guided_segment, "luma_snap": _snap_segment, "crease_cut": _crease_segment}
+"""The remedies that replace the skin model's segmentation: each makes one from the model."""
+
+
 def _binary_mask_crop(frames, close, segment=None):
     """The close-up's hand as the paper's network reads it (the remedy `binary_mask`): the
     working hand's binary mask, calibrated (`calibration.calibrate`); None where no hand."""
@@ -347,9 +351,8 @@ def run_remedy(job) -> tuple[str, dict]:
     parts = parts_of(name)
     sensor, n = _sensor_of(name), _hands_of(name, args.n)
     frames = _frames(sensor)
-    segments = [s for s in ("guided_mask", "luma_snap", "crease_cut") if s in parts]
-    segment = {"guided_mask": _guided_segment, "luma_snap": _snap_segment,
-               "crease_cut": _crease_segment}[segments[0]](frames.skin) if segments else None
+    segments = [SEGMENTATIONS[p] for p in parts if p in SEGMENTATIONS]
+    segment = segments[0](frames.skin) if segments else None
     cut = _binary_mask_crop if "binary_mask" in parts else None
     started = time.time()
     items = close_ups(args.cache, "train", n, args.seed, sensor, 1)
@@ -373,7 +376,8 @@ def main() -> None:
                         help="the network's own seed (its initial weights and batches; default: --seed), on the "
                              "same close-ups: what two trainings of one recipe differ by")
     parser.add_argument("--score-n", type=int, default=1000, help="the bench's hands to score on")
-    parser.add_argument("--remedies", default=",".join(REMEDIES), help="comma-separated, of: " + ", ".join(REMEDIES) + "; join two with + to apply both")
+    parser.add_argument("--remedies", default=",".join(REMEDIES), help="comma-separated, of: " + ", ".join(REMEDIES)
+                        + "; join two with + to apply both")
     parser.add_argument("--jobs", type=int, default=2, help="processes for rendering and for training")
     parser.add_argument("--cache", type=Path, default=Path("/tmp/gesture_remedies"),
                         help="where the rendered close-ups are kept between runs")
@@ -383,7 +387,7 @@ def main() -> None:
     args = parser.parse_args()
     remedies = [r.strip() for r in args.remedies.split(",") if r.strip()]
     unknown = [p for r in remedies for p in parts_of(r) if p not in REMEDIES]
-    clash = [r for r in remedies if len([p for p in parts_of(r) if p in ("guided_mask", "luma_snap", "crease_cut")]) > 1
+    clash = [r for r in remedies if len(set(parts_of(r)) & set(SEGMENTATIONS)) > 1
              or {"sensor_copies", "sensor_matched"} <= set(parts_of(r))]
     if clash:
         parser.error(f"--remedies: {', '.join(clash)} join two remedies that each replace the same step")
