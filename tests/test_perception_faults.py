@@ -107,6 +107,15 @@ def test_light_scales_the_colours_and_leaves_depth_alone(scene):
     assert out.depth is frame.depth and out.segmentation is frame.segmentation
 
 
+def test_lamp_is_the_light_faults_draw_and_none_without_it():
+    faults = ImageFaults({"light": 1.0}, seed=3)
+    assert np.array_equal(faults.lamp, ImageFaults({"light": 1.0}, seed=3).lamp)
+    assert not np.array_equal(faults.lamp, ImageFaults({"light": 1.0}, seed=4).lamp)
+    faults.lamp[:] = 0.0  # a copy: the run's lamp is not changed through it
+    assert faults.lamp.min() > 0
+    assert ImageFaults({"sensor": 0.5}, seed=3).lamp is None
+
+
 def test_camera_knock_shifts_image_depth_and_labels_together(scene):
     world, frame = scene
     out = ImageFaults({"camera": 1.0}, seed=0).overview(frame)
@@ -225,7 +234,7 @@ def test_skin_model_follows_a_lamp_that_clips_skin(scene, reader):
     world, frame = scene
     mpp = world.camera.parameters()["metres_per_pixel_at_table"]
     faults = ImageFaults({"light": MODERATE}, seed=0)
-    assert faults._light[0] > 1.4  # the warm, brighter lamp
+    assert faults.lamp[0] > 1.4  # the warm, brighter lamp
     out = faults.overview(frame)
     assert (out.rgb[_hands(frame)][:, 0] == 255).mean() > 0.3, "the lamp clips the skin's red"
     assert iou(reader.skin.segment(out.rgb, mpp).raw, _hands(frame)) > 0.85

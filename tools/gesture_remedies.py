@@ -287,7 +287,7 @@ def with_light_applied(scoring: list, level: float = 0.5) -> list:
         clean = reads["clean"]
         lit = None
         if clean is not None:
-            lamp = ImageFaults({"light": level}, SCORE_SEED * 100_003 + k)._light  # the bench's draw for hand k
+            lamp = ImageFaults({"light": level}, SCORE_SEED * 100_003 + k).lamp  # the bench's draw for hand k
             lit = dataclasses.replace(clean, rgb=apply_gains(clean.rgb, lamp), gains=np.asarray(clean.gains) / lamp)
         out.append((label, {**reads, "light_applied": lit}))
     return out

@@ -137,6 +137,12 @@ class ImageFaults:
     def active(self) -> bool:
         return bool(self.levels)
 
+    @property
+    def lamp(self) -> np.ndarray | None:
+        """The light fault's per-channel gains for this run (`light_gains`), drawn once from
+        the seed; None without a light fault."""
+        return None if self._light is None else self._light.copy()
+
     def label(self) -> str:
         return fault_label(self.levels)
 
