@@ -8,7 +8,7 @@ read noise, JPEG at quality 60: perception/faults.py). This tool measures what e
 buys there. The training close-ups of `testbed gestures train --n N --seed S` (the same
 hands, lamps and randomised cameras, `gesture_data.render_samples`' chunks) and the bench's
 hands (`bench_perception.py`'s seed 7, clean and at sensor 0.5, as its gesture columns
-read them) are rendered once and kept in `--cache`; each remedy then cuts its training crops
+read them) are rendered once and kept in `--cache` (by the code that rendered them); each remedy then cuts its training crops
 from those close-ups, trains a modified CNN (seed S or `--train-seed`, the committed epochs)
 and scores it on the bench's hands, a hand not found counting as wrong: clean, at sensor
 0.5, and with the light fault at 0.5 applied to the clean close-up (`light_applied`: the
@@ -69,6 +69,7 @@ from torch import nn
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
+from testbed.batch.code_digest import code_digest  # noqa: E402
 from testbed.perception.calibration import calibrate  # noqa: E402
 from testbed.perception.faults import (  # noqa: E402
     PASS_PERIOD_S, ImageFaults, blur, degrade, jpeg_quality, read_noise)
@@ -102,13 +103,16 @@ def _frames(sensor: int) -> gesture_data.GestureFrames:
 def _training_chunk(args):
     """One chunk of `render_samples`' training set, as close-ups: (label, CloseUp | None)."""
     seed, index, size, sensor = args
-    frames = _frames(sensor)
-    rng = np.random.default_rng(np.random.SeedSequence([seed, index]))
-    out = []
-    for _ in range(size):
-        frames.stage(rng)
-        out.append((frames.staged_label, frames.read_close_up(rng)))
-    return out
+    frames = gesture_data.chunk_frames(sensor)  # a scene of its own, as `render_samples` renders it
+    try:
+        rng = np.random.default_rng(np.random.SeedSequence([seed, index]))
+        out = []
+        for _ in range(size):
+            frames.stage(rng)
+            out.append((frames.staged_label, frames.read_close_up(rng)))
+        return out
+    finally:
+        frames.close()
 
 
 def _scoring_chunk(args):
@@ -143,8 +147,10 @@ def _render(work, jobs: int, fn):
 
 def close_ups(cache: Path, kind: str, n: int, seed: int, sensor: int, jobs: int) -> list:
     """The first `n` training close-ups (`kind` "train") or scoring ones ("score"), each chunk
-    of CHUNK rendered once and kept in `cache` (so `double_n` renders only its second half)."""
-    folder = cache / f"{kind}_seed{seed}_sensor{sensor}"
+    of CHUNK rendered once and kept in `cache` (so `double_n` renders only its second half),
+    in a folder named by the code that rendered them (`code_digest`: close-ups of other code
+    are not read)."""
+    folder = cache / f"{kind}_seed{seed}_sensor{sensor}_code{code_digest()}"
     step = gesture_data.CHUNK
     chunks = [(i, min(step, n - i * step)) for i in range((n + step - 1) // step)]
     if kind == "train":

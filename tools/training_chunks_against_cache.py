@@ -3,10 +3,10 @@ close-ups `tools/gesture_remedies.py --cache` kept: the same labels, the same cr
 
     python tools/training_chunks_against_cache.py CACHE [--seed 1000] [--sensor 512] CHUNK [CHUNK ...]
 
-Each chunk is rendered by `gesture_data._chunk` in this one process, one after another in the
-order given (so `7 3` also asks whether a chunk comes out the same after another one), and its
-crops are compared with `GestureFrames.crop_of` of the kept close-ups
-(CACHE/train_seedSEED_sensorSENSOR/INDEX_SIZE.pkl). Prints one JSON object: for each chunk,
+Each chunk is rendered by `gesture_data._chunk` (in a scene of its own, `chunk_frames`), and
+its crops are compared with `GestureFrames.crop_of` of the kept close-ups
+(CACHE/train_seedSEED_sensorSENSOR_codeDIGEST/INDEX_SIZE.pkl, DIGEST the code that rendered
+them: `--code`, by default this checkout's). Prints one JSON object: for each chunk,
 how many of its hands have the same label and the same crop, byte for byte.
 """
 
@@ -22,6 +22,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
+from testbed.batch.code_digest import code_digest  # noqa: E402
 from testbed.training import gesture_data  # noqa: E402
 
 
@@ -29,8 +30,18 @@ def same_crop(a: np.ndarray | None, b: np.ndarray | None) -> bool:
     return (a is None and b is None) or (a is not None and b is not None and np.array_equal(a, b))
 
 
-def compare(cache: Path, seed: int, sensor: int, chunks: list[int]) -> dict:
-    folder = cache / f"train_seed{seed}_sensor{sensor}"
+_FRAMES: dict[int, gesture_data.GestureFrames] = {}
+
+
+def _crop_frames(sensor: int) -> gesture_data.GestureFrames:
+    """A scene to cut the kept close-ups' crops with (cutting renders nothing)."""
+    if sensor not in _FRAMES:
+        _FRAMES[sensor] = gesture_data.chunk_frames(sensor)
+    return _FRAMES[sensor]
+
+
+def compare(cache: Path, seed: int, sensor: int, chunks: list[int], code: str) -> dict:
+    folder = cache / f"train_seed{seed}_sensor{sensor}_code{code}"
     out = {}
     for index in chunks:
         kept = sorted(folder.glob(f"{index}_*.pkl"))
@@ -38,7 +49,7 @@ def compare(cache: Path, seed: int, sensor: int, chunks: list[int]) -> dict:
             raise SystemExit(f"{folder}: no kept chunk {index} ({index}_SIZE.pkl)")
         cached = pickle.loads(kept[0].read_bytes())
         fresh = gesture_data._chunk((seed, index, len(cached), sensor))
-        frames = gesture_data._worker_frames(sensor)  # the one `_chunk` rendered with
+        frames = _crop_frames(sensor)
         out[str(index)] = {
             "hands": len(cached),
             "same_label": sum(s.label == label for s, (label, _) in zip(fresh, cached)),
@@ -54,9 +65,10 @@ def main() -> None:
     parser.add_argument("chunks", type=int, nargs="+", help="chunk indices, rendered in this order")
     parser.add_argument("--seed", type=int, default=1000, help="training seed (as `gestures train --seed`)")
     parser.add_argument("--sensor", type=int, default=gesture_data.SENSOR, help="close-up sensor side, pixels")
+    parser.add_argument("--code", default=code_digest(), help="the code digest the kept close-ups were rendered by")
     args = parser.parse_args()
-    print(json.dumps({"seed": args.seed, "sensor": args.sensor,
-                      "chunks": compare(args.cache, args.seed, args.sensor, args.chunks)}, indent=1))
+    print(json.dumps({"seed": args.seed, "sensor": args.sensor, "code": args.code,
+                      "chunks": compare(args.cache, args.seed, args.sensor, args.chunks, args.code)}, indent=1))
 
 
 if __name__ == "__main__":

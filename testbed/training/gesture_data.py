@@ -327,23 +327,39 @@ CHUNK = 100  # samples per chunk: the unit of seeding, so any number of workers 
 
 def _chunk(args) -> list[Sample]:
     seed, index, size, sensor = args
-    frames = _worker_frames(sensor)
-    rng = np.random.default_rng(np.random.SeedSequence([seed, index]))
-    return [frames.sample(rng) for _ in range(size)]
+    frames = chunk_frames(sensor)
+    try:
+        rng = np.random.default_rng(np.random.SeedSequence([seed, index]))
+        return [frames.sample(rng) for _ in range(size)]
+    finally:
+        frames.close()
 
 
-_FRAMES: dict[int, GestureFrames] = {}
+_SKIN: list[SkinModel] = []  # the skin model this process fitted, once
 
 
-def _worker_frames(sensor: int) -> GestureFrames:
-    if sensor not in _FRAMES:
-        _FRAMES[sensor] = GestureFrames(sensor=sensor)
-    return _FRAMES[sensor]
+def chunk_frames(sensor: int = SENSOR) -> GestureFrames:
+    """A fresh scene (its own PyBullet clients) for one chunk of samples; close it after.
+
+    PyBullet's TinyRenderer keeps state in a client from one image to the next: a close-up can
+    differ by a grey level in a pixel with what its client drew before (seed 1000, chunk 160,
+    hand 34, after one overview more: `tools/render_history.py`). A worker that rendered its
+    chunks in one scene gave each chunk the history of the chunks it happened to be handed
+    before, so two runs of `gestures train` on two workers could train on crops that differ in
+    a few hands, and SGD makes two networks of them. In a scene of its own, a chunk's samples
+    depend on its seed alone. The skin model is fitted once per process, in a scene of its own
+    (the same model in every process), and shared."""
+    if not _SKIN:
+        first = GestureFrames(sensor=sensor)
+        _SKIN.append(first.skin)
+        first.close()
+    return GestureFrames(sensor=sensor, skin=_SKIN[0])
 
 
 def render_samples(n: int, seed: int, workers: int = 1, sensor: int = SENSOR, progress=None) -> list[Sample]:
     """`n` labelled samples from `seed`, rendered by `workers` processes; the same set
-    whatever the number of workers (each chunk of CHUNK samples has its own seed)."""
+    whatever the number of workers (each chunk of CHUNK samples has its own seed and its own
+    scene, `chunk_frames`)."""
     jobs = [(seed, i, min(CHUNK, n - i * CHUNK), sensor) for i in range((n + CHUNK - 1) // CHUNK)]
     out: list[Sample] = []
     if workers <= 1:
