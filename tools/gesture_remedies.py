@@ -8,7 +8,10 @@ read noise, JPEG at quality 60: perception/faults.py). This tool measures what e
 buys there. The training close-ups of `testbed gestures train --n N --seed S` (the same
 hands, lamps and randomised cameras, `gesture_data.render_samples`' chunks) and the bench's
 hands (`bench_perception.py`'s seed 7, clean and at sensor 0.5, as its gesture columns
-read them) are rendered once and kept in `--cache` (by the code that rendered them); each remedy then cuts its training crops
+read them) are rendered once and kept in `--cache`, in folders named by the code that
+rendered them (the training chunks each in a scene of its own, as `render_samples` renders
+them; the scoring chunks one after another in the process's one scene, with `--jobs 1`:
+the bench's own scene is another, so a rare pixel may differ from its reads); each remedy then cuts its training crops
 from those close-ups, trains a modified CNN (seed S or `--train-seed`, the committed epochs)
 and scores it on the bench's hands, a hand not found counting as wrong: clean, at sensor
 0.5, and with the light fault at 0.5 applied to the clean close-up (`light_applied`: the

@@ -7,7 +7,8 @@ process: once straight after it is built, once after it has drawn one overview f
 Prints one JSON object: the hands whose close-up differs between the two (index in the chunk,
 pixels that differ, the largest difference in grey levels). An empty list: the chunk does not
 depend on that history. Found at seed 1000, chunk 160: hand 34, one pixel by one grey level
-(README, "Against the paper's 97.24 %").
+(README, "The committed network, and why `gestures train` once gave another"). Each scene fits
+its own skin model first, so both have drawn the same frames before the overview.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ from testbed.training import gesture_data  # noqa: E402
 
 
 def close_ups(job: tuple[int, int, int, bool]) -> list[np.ndarray | None]:
-    """The chunk's close-ups (as `gesture_data._chunk` renders them), from a fresh scene;
+    """The chunk's close-ups, drawn as `gesture_data._chunk` draws them, by a fresh scene;
     `overview_first`: the scene draws one overview before the first hand."""
     seed, chunk, sensor, overview_first = job
     frames = gesture_data.GestureFrames(sensor=sensor)
