@@ -14,6 +14,15 @@ from testbed.training.gesture_data import SENSOR, GestureFrames
 SEED, CHUNK, HAND = 1000, 160, 34
 
 
+def _process_skin():
+    """The skin model `chunk_frames` shares in this process (its scene closed again)."""
+    frames = gesture_data.chunk_frames(SENSOR)
+    try:
+        return frames.skin
+    finally:
+        frames.close()
+
+
 def _close_ups(frames: GestureFrames, seed: int, chunk: int, size: int) -> list:
     rng = np.random.default_rng(np.random.SeedSequence([seed, chunk]))
     out = []
@@ -29,7 +38,7 @@ def test_a_scene_can_draw_a_hand_otherwise_after_drawing_more():
     which drew one overview first, differ at hand 34 (one pixel by one grey level) and nowhere
     else. If this ever fails, PyBullet no longer keeps that state, and the note in
     `chunk_frames` is out of date."""
-    skin = gesture_data.chunk_frames(SENSOR).skin
+    skin = _process_skin()
     drawn = []
     for overview_first in (False, True):
         frames = GestureFrames(sensor=SENSOR, skin=skin)
@@ -60,7 +69,7 @@ def test_each_chunk_is_drawn_in_a_scene_of_its_own_and_closed(monkeypatch):
         closed.append(self)
         close(self)
 
-    skin = gesture_data.chunk_frames(SENSOR).skin  # fitted (or already) before counting
+    skin = _process_skin()  # fitted (or already) before counting
     monkeypatch.setattr(GestureFrames, "__init__", counting_init)
     monkeypatch.setattr(GestureFrames, "close", counting_close)
     first = gesture_data._chunk((SEED, 3, 3, SENSOR))
