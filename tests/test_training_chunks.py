@@ -24,13 +24,8 @@ def _process_skin():
 
 
 def _close_ups(frames: GestureFrames, seed: int, chunk: int, size: int) -> list:
-    rng = np.random.default_rng(np.random.SeedSequence([seed, chunk]))
-    out = []
-    for _ in range(size):
-        frames.stage(rng)
-        close = frames.read_close_up(rng)
-        out.append(None if close is None else close.rgb)
-    return out
+    return [None if close is None else close.rgb
+            for _, close in gesture_data.chunk_close_ups(frames, seed, chunk, size)]
 
 
 def test_a_scene_can_draw_a_hand_otherwise_after_drawing_more():

@@ -108,12 +108,7 @@ def _training_chunk(args):
     seed, index, size, sensor = args
     frames = gesture_data.chunk_frames(sensor)  # a scene of its own, as `render_samples` renders it
     try:
-        rng = np.random.default_rng(np.random.SeedSequence([seed, index]))
-        out = []
-        for _ in range(size):
-            frames.stage(rng)
-            out.append((frames.staged_label, frames.read_close_up(rng)))
-        return out
+        return gesture_data.chunk_close_ups(frames, seed, index, size)
     finally:
         frames.close()
 

@@ -34,13 +34,8 @@ def close_ups(job: tuple[int, int, int, bool]) -> list[np.ndarray | None]:
     try:
         if overview_first:
             frames.world.render()
-        rng = np.random.default_rng(np.random.SeedSequence([seed, chunk]))
-        out = []
-        for _ in range(gesture_data.CHUNK):
-            frames.stage(rng)
-            close = frames.read_close_up(rng)
-            out.append(None if close is None else close.rgb)
-        return out
+        return [None if close is None else close.rgb
+                for _, close in gesture_data.chunk_close_ups(frames, seed, chunk, gesture_data.CHUNK)]
     finally:
         frames.close()
 

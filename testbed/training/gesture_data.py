@@ -335,6 +335,17 @@ def _chunk(args) -> list[Sample]:
         frames.close()
 
 
+def chunk_close_ups(frames: GestureFrames, seed: int, index: int, size: int) -> list[tuple[int, CloseUp | None]]:
+    """Chunk `index` of `seed`'s hands in `frames`, drawn as `_chunk` draws them, before
+    their crops are cut: (label, close-up or None) for each."""
+    rng = np.random.default_rng(np.random.SeedSequence([seed, index]))
+    out = []
+    for _ in range(size):
+        frames.stage(rng)
+        out.append((frames.staged_label, frames.read_close_up(rng)))
+    return out
+
+
 _SKIN: list[SkinModel] = []  # the skin model this process fitted, once
 
 
