@@ -4,7 +4,7 @@ close-up's accuracy against its render time.
 
     python tools/bench/bench_perception.py [--frames 30] [--seeds 1] [--gesture-n 150]
         [--faults light,camera,sensor,occlusion,frames] [--levels 0.25,0.5,1] [--jobs 2]
-        [--curve] [--curve-n 1500]
+        [--gesture-seed 7] [--curve] [--curve-n 1500]
 
 Prints one JSON object. `object_layer`: every 10 Hz frame of whole scripted runs (RUNS, `--seeds`
 runs per task) scored against ground truth. `faults`: the same runs, and both gesture CNNs on
@@ -27,6 +27,7 @@ import numpy as np
 import torch
 
 from testbed.app.perception_agent import PerceptionAgent
+from testbed.cli.gestures import TRAIN_SEED
 from testbed.machine import describe_machine
 from testbed.perception.calibration import calibrate_hand
 from testbed.perception.faults import FAULTS, parse_faults
@@ -120,6 +121,9 @@ RUNS = {"cube_stacking": ["place blue", "place red", "remove red", "place green"
 SCORES = ("stack", "cup_content", "held", "gesture")
 LEVELS = (0.25, 0.5, 1.0)
 GESTURE_SEED = 7  # not a training seed (1000, 1001): `testbed gestures eval --seed 7`'s frames
+#: `testbed gestures train`'s seeds: the training hands (chunks of SeedSequence([seed, chunk])) and
+#: the held-out ones (seed + 1); the bench's hands are drawn from none of them.
+TRAINING_SEEDS = (TRAIN_SEED, TRAIN_SEED + 1)
 
 
 def _condition(fault: str | None, level: float) -> dict[str, float]:
@@ -239,15 +243,17 @@ def _reader(weights):
     return _READERS[weights]
 
 
-def under_faults(faults, levels, seeds, gesture_n: int, jobs: int, weights: str | None = None) -> dict:
+def under_faults(faults, levels, seeds, gesture_n: int, jobs: int, weights: str | None = None,
+                 gesture_seed: int = GESTURE_SEED) -> dict:
     """The gesture CNNs and the object layer, clean and under each fault at each level
     (perception/faults.py), in `jobs` processes: {"gestures": {fault: {level: ...}}, ...};
-    `weights`: a folder of other weights than the committed ones."""
+    `weights`: a folder of other weights than the committed ones; `gesture_seed`: the seed of
+    the rendered hands (never a training seed)."""
     conditions = [(None, 0.0)] + [(f, lv) for f in faults for lv in levels]
     work = [("objects", (task, seed, f, lv), weights) for f, lv in conditions for task in RUNS for seed in seeds]
     if gesture_n:
         on_pixels = tuple(c for c in conditions if c[0] != "frames")
-        work.insert(0, ("gestures", (gesture_n, on_pixels), weights))
+        work.insert(0, ("gestures", (gesture_n, on_pixels, gesture_seed), weights))
     results = {}
     if jobs <= 1:
         results = dict(_job(w) for w in work)
@@ -291,9 +297,14 @@ def main() -> None:
     parser.add_argument("--levels", default=",".join(f"{v:g}" for v in LEVELS), help="fault levels (0..1)")
     parser.add_argument("--gesture-n", type=int, default=150,
                         help="rendered hands per condition for the CNNs' accuracy (0: skip)")
+    parser.add_argument("--gesture-seed", type=int, default=GESTURE_SEED,
+                        help=f"seed of the rendered hands (default {GESTURE_SEED}; not a training seed: "
+                             f"{', '.join(map(str, TRAINING_SEEDS))})")
     parser.add_argument("--jobs", type=int, default=2, help="processes for the runs under faults")
     parser.add_argument("--weights", default=None, help="a folder of weights to score (default: the committed)")
     args = parser.parse_args()
+    if args.gesture_seed in TRAINING_SEEDS:
+        parser.error(f"--gesture-seed {args.gesture_seed} is a training seed: its hands are ones the CNNs learnt from")
     faults = [f for f in args.faults.split(",") if f]
     for f in faults:
         parse_faults(f"{f}=0")  # BadInput naming --fault for an unknown one
@@ -302,7 +313,9 @@ def main() -> None:
     out = {"benchmark": "perception", "machine": describe_machine(),
            "command": " ".join(["python tools/bench/bench_perception.py", *sys.argv[1:]]),
            "per_frame": pipeline(args.frames)}
-    measured = under_faults(faults, levels, range(args.seeds), args.gesture_n, args.jobs, args.weights)
+    measured = under_faults(faults, levels, range(args.seeds), args.gesture_n, args.jobs, args.weights,
+                            args.gesture_seed)
+    out["gesture_seed"] = args.gesture_seed
     out["object_layer"] = measured["object_layer"].get("clean", {})
     out["faults"] = measured
     out["faults_seconds"] = round(time.perf_counter() - started, 1)
