@@ -120,7 +120,7 @@ RUNS = {"cube_stacking": ["place blue", "place red", "remove red", "place green"
                           "pour water", "place pot", "stop"]}
 SCORES = ("stack", "cup_content", "held", "gesture")
 LEVELS = (0.25, 0.5, 1.0)
-GESTURE_SEED = 7  # not a training seed (1000, 1001): `testbed gestures eval --seed 7`'s frames
+GESTURE_SEED = 7  # not one of TRAINING_SEEDS (below): `testbed gestures eval --seed 7`'s frames
 #: `testbed gestures train`'s seeds: the training hands (chunks of SeedSequence([seed, chunk])) and
 #: the held-out ones (seed + 1); the bench's hands are drawn from none of them.
 TRAINING_SEEDS = (TRAIN_SEED, TRAIN_SEED + 1)
