@@ -124,6 +124,11 @@ GESTURE_SEED = 7  # not one of TRAINING_SEEDS (below): `testbed gestures eval --
 #: `testbed gestures train`'s seeds: the training hands (chunks of SeedSequence([seed, chunk])) and
 #: the held-out ones (seed + 1); the bench's hands are drawn from none of them.
 TRAINING_SEEDS = (TRAIN_SEED, TRAIN_SEED + 1)
+#: A hand is in full view when the overhead camera sees at least this share of its palm and
+#: fingers (`hand_in_view`): the gesture CNNs are also scored on those hands alone.
+FULL_VIEW_SHARE = 0.95
+#: The hand model's links that make the palm and the fingers (the forearm is link "forearm").
+_FOREARM, _DRIVE = "forearm", "drive_"  # the drive's links (drive_x ...) carry no shape
 
 
 def _condition(fault: str | None, level: float) -> dict[str, float]:
@@ -178,6 +183,63 @@ def _shares(runs: list[dict], seeds: list[int]) -> dict:
     return {"frames": frames, "seeds": seeds, **{k: round(sum(r[k] for r in runs) / frames, 4) for k in SCORES}}
 
 
+def hand_in_view(n: int, seed: int = GESTURE_SEED, weights=None, only=None) -> list[float | None]:
+    """For each of the `n` hands `gestures_under_faults` stages from `seed`, the share of its
+    palm and fingers the overhead camera sees (ground truth, for scoring only: the palm's and the
+    fingers' pixels in PyBullet's segmentation with every body in the scene, over those with only
+    the hand and the prop it holds). Staged in a scene of its own, so the renders it adds leave
+    the scored scene's images as they were (TinyRenderer keeps state in a client: README,
+    "The committed network"). `only`: the hands to measure (the others are staged, to keep the
+    draws, and get None). The staged set reaches from the table's near edge to under the
+    robot's gripper at its home and beside the props, where part of a hand is hidden."""
+    import pybullet as p
+
+    from testbed.perception.weights_store import load_models
+    from testbed.sim.world import STATIC
+    from testbed.training.gesture_data import HOLDS, GestureFrames
+
+    _, skin, _ = load_models(*([weights] if weights else []))
+    frames = GestureFrames(skin=skin)
+    world, camera = frames.world, frames.world.camera
+    hand = frames.hand.body
+    names = {i: p.getJointInfo(hand.uid, i, physicsClientId=world.client)[12].decode()
+             for i in range(p.getNumJoints(hand.uid, physicsClientId=world.client))}
+    links = [i for i, name in names.items() if name != _FOREARM and not name.startswith(_DRIVE)]
+
+    def hand_pixels() -> int:
+        w, h = camera.spec.width, camera.spec.height
+        seg = np.asarray(p.getCameraImage(w, h, camera.view, camera.projection, renderer=p.ER_TINY_RENDERER,
+                                          flags=p.ER_SEGMENTATION_MASK_OBJECT_AND_LINKINDEX,
+                                          physicsClientId=world.client)[4], np.int64)
+        ours = (seg >= 0) & ((seg & ((1 << 24) - 1)) == hand.uid)
+        return int((ours & np.isin((seg >> 24) - 1, links)).sum())
+
+    others = [uid for name, uid in camera.body_ids.items() if name not in STATIC and uid != hand.uid]
+    rng = np.random.default_rng(seed)
+    shares = []
+    try:
+        for k in range(n):
+            frames.stage(rng)
+            if only is not None and k not in only:
+                shares.append(None)
+                continue
+            held = HOLDS[frames._staged[0]]
+            kept = {world.props[held].uid} if held else set()
+            seen = hand_pixels()
+            moved = [(uid, *p.getBasePositionAndOrientation(uid, physicsClientId=world.client))
+                     for uid in others if uid not in kept]
+            for uid, position, orientation in moved:
+                p.resetBasePositionAndOrientation(uid, [position[0] + 50.0, position[1], position[2] - 50.0],
+                                                  orientation, physicsClientId=world.client)
+            alone = hand_pixels()
+            for uid, position, orientation in moved:
+                p.resetBasePositionAndOrientation(uid, position, orientation, physicsClientId=world.client)
+            shares.append(seen / alone if alone else 0.0)
+    finally:
+        frames.close()
+    return shares
+
+
 def gestures_under_faults(n: int, conditions, seed: int = GESTURE_SEED, weights=None) -> dict:
     """Both gesture CNNs' accuracy on `n` rendered hands (testbed/training/gesture_data.py: a
     random gesture, pose, prop and light each) under each condition: the same scene read once
@@ -201,6 +263,7 @@ def gestures_under_faults(n: int, conditions, seed: int = GESTURE_SEED, weights=
     frames = GestureFrames(skin=skin)
     rng = np.random.default_rng(seed)
     tally = {c: {"modified": 0, "traditional": 0, "missing": 0} for c in conditions}
+    hands = {c: [] for c in conditions}  # per hand: (modified right, traditional right), None: not found
     try:
         for k in range(n):
             frames.stage(rng)
@@ -213,20 +276,44 @@ def gestures_under_faults(n: int, conditions, seed: int = GESTURE_SEED, weights=
                                      follow=follow)
                 if sample.crop is None:
                     tally[c]["missing"] += 1
+                    hands[c].append(None)
                     continue
                 crop = np.asarray(sample.crop, np.float32)[None]
-                for name in ("modified", "traditional"):
-                    tally[c][name] += int(predict(models[name], crop)[0][0] == sample.label)
+                right = tuple(bool(predict(models[name], crop)[0][0] == sample.label)
+                              for name in ("modified", "traditional"))
+                for name, ok in zip(("modified", "traditional"), right):
+                    tally[c][name] += int(ok)
+                hands[c].append(right)
     finally:
         frames.close()
     return {c: {"modified": round(t["modified"] / n, 4), "traditional": round(t["traditional"] / n, 4),
-                "missing": t["missing"], "n": n} for c, t in tally.items()}
+                "missing": t["missing"], "n": n, "hands": hands[c]} for c, t in tally.items()}
+
+
+def in_full_view(by_condition: dict, shares: list[float]) -> dict:
+    """`gestures_under_faults`' figures with, beside them, the same over the hands in full view
+    (`hand_in_view` at least FULL_VIEW_SHARE), a hand not found counting as wrong; its
+    per-hand reads dropped."""
+    view = np.asarray(shares) >= FULL_VIEW_SHARE
+    out = {}
+    for c, r in by_condition.items():
+        hands = r["hands"]
+        kept = [h for h, v in zip(hands, view) if v]
+        right = {name: sum(1 for h in kept if h is not None and h[i]) for i, name in enumerate(("modified", "traditional"))}
+        n = len(kept)
+        out[c] = {**{k: v for k, v in r.items() if k != "hands"},
+                  "in_full_view": {"modified": round(right["modified"] / n, 4) if n else None,
+                                   "traditional": round(right["traditional"] / n, 4) if n else None,
+                                   "missing": sum(1 for h in kept if h is None), "n": n}}
+    return out
 
 
 def _job(job):
     kind, args, weights = job
     if kind == "gestures":
         return job, gestures_under_faults(*args, weights=weights)
+    if kind == "visibility":
+        return job, hand_in_view(*args, weights=weights)
     task, seed, fault, level = args
     return job, object_layer_run(task, seed, fault, level, _reader(weights))
 
@@ -253,7 +340,8 @@ def under_faults(faults, levels, seeds, gesture_n: int, jobs: int, weights: str 
     work = [("objects", (task, seed, f, lv), weights) for f, lv in conditions for task in RUNS for seed in seeds]
     if gesture_n:
         on_pixels = tuple(c for c in conditions if c[0] != "frames")
-        work.insert(0, ("gestures", (gesture_n, on_pixels, gesture_seed), weights))
+        work[:0] = [("gestures", (gesture_n, on_pixels, gesture_seed), weights),
+                    ("visibility", (gesture_n, gesture_seed), weights)]
     results = {}
     if jobs <= 1:
         results = dict(_job(w) for w in work)
@@ -264,7 +352,10 @@ def under_faults(faults, levels, seeds, gesture_n: int, jobs: int, weights: str 
             results = dict(pool.imap_unordered(_job, work))
     out = {"levels": list(levels), "gestures": {}, "object_layer": {}}
     if gesture_n:
-        out["gestures"] = _by_fault({c: r for c, r in results[work[0]].items()})
+        shares = results[work[1]]
+        out["gestures"] = _by_fault(in_full_view(results[work[0]], shares))
+        out["hands_in_full_view"] = {"share": FULL_VIEW_SHARE, "n": int(sum(v >= FULL_VIEW_SHARE for v in shares)),
+                                     "of": gesture_n}
     runs = {}
     for (kind, args, _), r in results.items():
         if kind == "objects":
