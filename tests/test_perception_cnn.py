@@ -74,10 +74,10 @@ def test_the_committed_modified_cnn_reads_hands_under_light_and_a_poor_sensor():
     """Issue 23: the modified CNN holds at the moderate level (0.5) of the light and sensor
     faults. 60 rendered hands (gesture seed 7, as `tools/bench/bench_perception.py` draws them,
     seen by the clean camera, then each fault's lamp or noise, blur and JPEG drawn per hand):
-    the committed weights read at least 58 of them under each (60 and 59). The network that read
-    the binary mask (6,000 hands, `dc20292`) read 57 under light and 56 under sensor here, the
-    one from before the randomised camera (`00e139d^`) 95 % and 87 %; the full figure, over
-    1,000 hands, is the bench's."""
+    the committed weights read at least 58 of them under each (60 and 60; those of `840062b`,
+    18,000 training hands, 60 and 59). The network that read the binary mask (6,000 hands,
+    `dc20292`) read 57 under light and 56 under sensor here, the one from before the randomised
+    camera (`00e139d^`) 95 % and 87 %; the full figure, over 5,000 hands, is the bench's."""
     from testbed.perception.faults import MODERATE, ImageFaults
     from testbed.training.gesture_data import GestureFrames
 
