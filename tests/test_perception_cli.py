@@ -17,8 +17,9 @@ def _testbed(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "testbed.cli", *args], capture_output=True, text=True)
 
 
-# Both shipped networks classify all 12 frames of seed 7 right (measured: accuracy 1.0 and
-# baseline_accuracy 1.0, confusion diagonal 3/2/1/3/3; held-out accuracy at training 0.978/0.98).
+# Both shipped networks classify all 12 frames of seed 7 right (measured with the CNNs of
+# `ef871a0`: accuracy 1.0 and baseline_accuracy 1.0, confusion diagonal 0/3/3/2/4; held-out
+# accuracy at training 0.97/0.976).
 # The floor allows two misses in twelve; a constant answer scores the majority share, 3/12 here.
 EVAL_FLOOR = 10 / 12
 

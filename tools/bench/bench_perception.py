@@ -196,6 +196,7 @@ def hand_in_view(n: int, seed: int = GESTURE_SEED, weights=None, only=None) -> l
 
     from testbed.perception.weights_store import load_models
     from testbed.sim.world import STATIC
+    from testbed.perception.gesture_cnn import GESTURES
     from testbed.training.gesture_data import HOLDS, GestureFrames
 
     _, skin, _ = load_models(*([weights] if weights else []))
@@ -223,7 +224,7 @@ def hand_in_view(n: int, seed: int = GESTURE_SEED, weights=None, only=None) -> l
             if only is not None and k not in only:
                 shares.append(None)
                 continue
-            held = HOLDS[frames._staged[0]]
+            held = HOLDS[GESTURES[frames.staged_label]]
             kept = {world.props[held].uid} if held else set()
             seen = hand_pixels()
             moved = [(uid, *p.getBasePositionAndOrientation(uid, physicsClientId=world.client))
