@@ -127,8 +127,9 @@ TRAINING_SEEDS = (TRAIN_SEED, TRAIN_SEED + 1)
 #: A hand is in full view when the overhead camera sees at least this share of its palm and
 #: fingers (`hand_in_view`): the gesture CNNs are also scored on those hands alone.
 FULL_VIEW_SHARE = 0.95
-#: The hand model's links that make the palm and the fingers (the forearm is link "forearm").
-_FOREARM, _DRIVE = "forearm", "drive_"  # the drive's links (drive_x ...) carry no shape
+#: The hand model's links that are not palm or fingers: the forearm, and the drive's (drive_x ...),
+#: which carry no shape. `hand_in_view` counts the pixels of every other link.
+_FOREARM, _DRIVE = "forearm", "drive_"
 
 
 def _condition(fault: str | None, level: float) -> dict[str, float]:
